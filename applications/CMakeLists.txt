@@ -1,0 +1,15 @@
+function(mps_application name)
+  add_executable(${name} ${ARGN})
+  install(TARGETS ${name} RUNTIME DESTINATION bin)
+endfunction()
+
+mps_application(mpsDictionary utilities/mpsDictionary/mpsDictionary.cpp)
+target_link_libraries(mpsDictionary PRIVATE mpsFramework)
+
+if(TARGET mpsCore)
+  mps_application(mpsBlockParticles utilities/mpsBlockParticles/mpsBlockParticles.cpp)
+  target_link_libraries(mpsBlockParticles PRIVATE mpsCore)
+  file(GLOB SOLVER_SOURCES CONFIGURE_DEPENDS solvers/mpsSloshingFoam/*.cpp)
+  mps_application(mpsSloshingFoam ${SOLVER_SOURCES})
+  target_link_libraries(mpsSloshingFoam PRIVATE mpsCore)
+endif()

@@ -1,0 +1,180 @@
+#include "Time.hpp"
+#include "TimeFolders.hpp"
+
+#include <cmath>
+#include <iostream>
+
+namespace fs = std::filesystem;
+
+namespace mps {
+
+namespace {
+const auto positive = [](const double& v) { return v > 0; };
+}
+
+Time::Time(const std::string& caseDir) : case_(caseDir), dictPath_(path("system/controlDict"))
+{
+    read();
+    startTime_ = selectStartTime();
+    t_ = startTime_;
+    startName_ = timeName(startTime_);
+    for (const auto& td : listTimes(case_))
+        if (td.value <= startTime_ + 1e-12) written_.push_back(td.name);
+    writeIndex_ = 0;
+}
+
+void Time::read()
+{
+    controlDict_ = Dictionary::readFile(dictPath_, "system/controlDict");
+    std::error_code ec;
+    mtime_ = fs::last_write_time(dictPath_, ec);
+    const Dictionary& d = controlDict_;
+
+    endTime_ = d.get<double>("endTime");
+    dt_ = d.getChecked<double>("deltaT", positive, "deltaT must be > 0");
+    std::string stop = d.getWordOf("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
+    stopAt_ = stop == "writeNow" ? StopAt::writeNow
+            : stop == "noWriteNow" ? StopAt::noWriteNow
+            : stop == "nextWrite" ? StopAt::nextWrite : StopAt::endTime;
+    std::string wc = d.getWordOf("writeControl", {"timeStep", "runTime", "adjustableRunTime"}, "timeStep");
+    writeControl_ = wc == "runTime" ? WriteControl::runTime
+                  : wc == "adjustableRunTime" ? WriteControl::adjustableRunTime : WriteControl::timeStep;
+    writeInterval_ = d.getChecked<double>("writeInterval", positive, "writeInterval must be > 0");
+    if (writeControl_ == WriteControl::timeStep && writeInterval_ != std::floor(writeInterval_))
+        d.failValue("writeInterval", "with writeControl timeStep it is a number of steps (an integer)");
+    purgeWrite_ = d.getCheckedOrDefault<int>("purgeWrite", 0, [](const int& v) { return v >= 0; }, "must be >= 0");
+    format_ = d.getWordOf("writeFormat", {"ascii", "binary"}, "ascii") == "binary" ? WriteFormat::binary
+                                                                                   : WriteFormat::ascii;
+    writePrecision_ = d.getCheckedOrDefault<int>("writePrecision", 6, [](const int& v) { return v > 0 && v <= 17; },
+                                                 "must be between 1 and 17");
+    int tp = d.getCheckedOrDefault<int>("timePrecision", 6, [](const int& v) { return v > 0 && v <= 17; },
+                                        "must be between 1 and 17");
+    timePrecision_ = std::max(timePrecision_ == 6 ? tp : timePrecision_, tp);
+    adjustTimeStep_ = d.getOrDefault<bool>("adjustTimeStep", false);
+    maxCo_ = d.getCheckedOrDefault<double>("maxCo", 0.2, positive, "maxCo must be > 0");
+    maxDeltaT_ = d.getCheckedOrDefault<double>("maxDeltaT", 1e300, positive, "maxDeltaT must be > 0");
+    runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
+}
+
+double Time::selectStartTime() const
+{
+    const Dictionary& d = controlDict_;
+    std::string from = d.getWordOf("startFrom", {"firstTime", "startTime", "latestTime"}, "startTime");
+    auto times = listTimes(case_);
+    if (from == "startTime") {
+        double st = d.get<double>("startTime");
+        std::string name = timeName(st);
+        if (!fs::is_directory(path(name)))
+            throw FoamError("startFrom startTime: the start time folder '" + name + "' does not exist in " + case_ +
+                            "\n  Create it (run mpsBlockParticles) or use startFrom latestTime.");
+        return st;
+    }
+    if (times.empty())
+        throw FoamError("startFrom " + from + ": no time folders in " + case_ +
+                        "\n  Create the initial time folder first (run mpsBlockParticles).");
+    return from == "firstTime" ? times.front().value : times.back().value;
+}
+
+std::string Time::timeName() const { return timeName(t_); }
+std::string Time::timeName(double t) const { return mps::timeName(t, timePrecision_); }
+
+void Time::restoreState(long index, double deltaT)
+{
+    index_ = index;
+    if (deltaT > 0 && adjustTimeStep_) dt_ = deltaT;
+}
+
+bool Time::running() const
+{
+    if (stopRequested_) return false;
+    return t_ < endTime_ - 0.5 * dt_;
+}
+
+bool Time::lastStep() const { return !running(); }
+
+void Time::setDeltaT(double dt)
+{
+    dt_ = dt;
+    if (writeControl_ == WriteControl::adjustableRunTime) {
+        // Land exactly on the next write time, spreading the remainder over the
+        // steps left so no tiny step appears just before a write.
+        double next = startTime_ + (writeIndex_ + 1) * writeInterval_;
+        double left = next - t_;
+        if (left > 0) {
+            double steps = std::ceil(left / dt_ * (1 - 1e-9));
+            if (steps >= 1) dt_ = left / steps;
+        }
+    }
+    double toEnd = endTime_ - t_;
+    if (toEnd > 0 && dt_ > toEnd) dt_ = toEnd;
+}
+
+void Time::increment()
+{
+    std::string oldName = timeName();
+    t_ += dt_;
+    ++index_;
+    // OpenFOAM's rule: raise the time precision when two times would share a name.
+    while (timeName() == oldName && timePrecision_ < 17) {
+        ++timePrecision_;
+        std::cout << "Increased the timePrecision to " << timePrecision_
+                  << " to distinguish between time names at time " << t_ << '\n';
+    }
+    writeTime_ = false;
+    switch (writeControl_) {
+    case WriteControl::timeStep:
+        writeTime_ = index_ % static_cast<long>(writeInterval_) == 0;
+        break;
+    case WriteControl::runTime:
+    case WriteControl::adjustableRunTime: {
+        long wi = static_cast<long>(std::floor((t_ - startTime_ + 0.5 * dt_) / writeInterval_));
+        if (wi > writeIndex_) {
+            writeIndex_ = wi;
+            writeTime_ = true;
+        }
+        break;
+    }
+    }
+    if (std::abs(t_ - endTime_) < 0.5 * dt_) t_ = endTime_;
+    switch (stopAt_) {
+    case StopAt::writeNow: writeTime_ = true; stopRequested_ = true; break;
+    case StopAt::noWriteNow: writeTime_ = false; stopRequested_ = true; break;
+    case StopAt::nextWrite: if (writeTime_) stopRequested_ = true; break;
+    case StopAt::endTime: break;
+    }
+    // The final time is always written so the run can be restarted and looked at.
+    if (!running() && stopAt_ != StopAt::noWriteNow) writeTime_ = true;
+}
+
+void Time::stopNow(bool write)
+{
+    stopRequested_ = true;
+    if (write) stopAt_ = StopAt::writeNow;
+}
+
+bool Time::readIfModified()
+{
+    if (!runTimeModifiable_) return false;
+    std::error_code ec;
+    auto m = fs::last_write_time(dictPath_, ec);
+    if (ec || m == mtime_) return false;
+    double dt = dt_;
+    std::cout << "Re-reading system/controlDict\n";
+    read();
+    if (adjustTimeStep_) dt_ = dt;  // keep the adapted step; deltaT is only the initial value
+    if (stopAt_ == StopAt::writeNow || stopAt_ == StopAt::noWriteNow) std::cout << "stopAt changed: stopping\n";
+    return true;
+}
+
+void Time::purge(const std::string& justWritten)
+{
+    written_.push_back(justWritten);
+    if (purgeWrite_ <= 0) return;
+    while (static_cast<int>(written_.size()) > purgeWrite_) {
+        std::error_code ec;
+        if (written_.front() != startName_) fs::remove_all(path(written_.front()), ec);
+        written_.erase(written_.begin());
+    }
+}
+
+} // namespace mps

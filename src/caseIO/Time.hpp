@@ -1,0 +1,88 @@
+#pragma once
+// Run time and its control from system/controlDict, with OpenFOAM's keywords
+// and meanings (startFrom, stopAt, writeControl, adjustTimeStep, ...).
+
+#include "../dictionary/Dictionary.hpp"
+#include "FieldIO.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace mps {
+
+enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
+enum class WriteControl { timeStep, runTime, adjustableRunTime };
+
+class Time {
+public:
+    explicit Time(const std::string& caseDir);
+
+    const std::string& caseDir() const { return case_; }
+    std::string path(const std::string& rel) const { return (std::filesystem::path(case_) / rel).string(); }
+    const Dictionary& controlDict() const { return controlDict_; }
+
+    double value() const { return t_; }
+    double startTime() const { return startTime_; }
+    double endTime() const { return endTime_; }
+    double deltaT() const { return dt_; }
+    long timeIndex() const { return index_; }
+    std::string timeName() const;
+    std::string timeName(double t) const;
+    const std::string& startTimeName() const { return startName_; }
+
+    bool adjustTimeStep() const { return adjustTimeStep_; }
+    double maxCo() const { return maxCo_; }
+    double maxDeltaT() const { return maxDeltaT_; }
+    WriteFormat writeFormat() const { return format_; }
+    int writePrecision() const { return writePrecision_; }
+
+    // Restores the time state written with a time folder (uniform/time).
+    void restoreState(long index, double deltaT);
+
+    // True while the run should go on (stopAt and endTime).
+    bool running() const;
+    // Sets the step for the coming increment; under adjustableRunTime it is
+    // shortened so that write times are hit exactly.
+    void setDeltaT(double dt);
+    // Advances time by deltaT and decides whether this time is written.
+    void increment();
+    bool writeTime() const { return writeTime_; }
+    bool lastStep() const;
+
+    // Re-reads controlDict when its modification time changed and
+    // runTimeModifiable is on (so "stopAt writeNow" takes effect in a running case).
+    bool readIfModified();
+    // Asks the run to stop after this step, writing it (signals use this).
+    void stopNow(bool write);
+
+    // Deletes written times beyond purgeWrite (OpenFOAM's rolling window).
+    void purge(const std::string& justWritten);
+
+private:
+    void read();
+    double selectStartTime() const;
+
+    std::string case_;
+    std::string dictPath_;
+    Dictionary controlDict_;
+    std::filesystem::file_time_type mtime_{};
+
+    double t_ = 0, startTime_ = 0, endTime_ = 0, dt_ = 0;
+    long index_ = 0;
+    std::string startName_;
+    StopAt stopAt_ = StopAt::endTime;
+    WriteControl writeControl_ = WriteControl::timeStep;
+    double writeInterval_ = 1;
+    long writeIndex_ = 0;
+    int purgeWrite_ = 0;
+    std::vector<std::string> written_;
+    WriteFormat format_ = WriteFormat::ascii;
+    int writePrecision_ = 6, timePrecision_ = 6;
+    bool adjustTimeStep_ = false;
+    double maxCo_ = 0.2, maxDeltaT_ = 1e300;
+    bool runTimeModifiable_ = true;
+    bool writeTime_ = false;
+    bool stopRequested_ = false;
+};
+
+} // namespace mps

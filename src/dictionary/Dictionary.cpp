@@ -1,0 +1,421 @@
+#include "Dictionary.hpp"
+#include "DictionaryParser.hpp"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+namespace mps {
+
+// ---- Entry -----------------------------------------------------------------
+
+Entry::Entry(Token keyword, bool pattern) : keyword_(std::move(keyword)), pattern_(pattern)
+{
+    if (pattern_) {
+        try {
+            regex_ = std::regex(keyword_.text, std::regex::extended);
+        } catch (const std::regex_error& err) {
+            throw FoamError("Invalid regular-expression keyword \"" + keyword_.text + "\": " + err.what() +
+                            "\n  at " + keyword_.where());
+        }
+    }
+}
+
+bool Entry::matches(const std::string& key) const
+{
+    return pattern_ ? std::regex_match(key, regex_) : key == keyword_.text;
+}
+
+std::string Entry::path() const
+{
+    return owner_ ? owner_->name() + "." + keyword() : keyword();
+}
+
+std::unique_ptr<Entry> Entry::clone(const Dictionary* parent) const
+{
+    auto e = std::make_unique<Entry>(keyword_, pattern_);
+    e->owner_ = parent;
+    e->tokens_ = tokens_;
+    if (dict_) e->dict_ = dict_->clone((parent ? parent->name() + "." : "") + keyword(), parent);
+    e->valueBegin_ = valueBegin_;
+    e->valueEnd_ = valueEnd_;
+    e->entryEnd_ = entryEnd_;
+    return e;
+}
+
+// ---- Dictionary ------------------------------------------------------------
+
+Dictionary::Dictionary(std::string name, const Dictionary* parent) : name_(std::move(name)), parent_(parent) {}
+
+Dictionary::Dictionary(Dictionary&& o) noexcept
+    : name_(std::move(o.name_)), parent_(o.parent_), entries_(std::move(o.entries_)),
+      source_(std::move(o.source_)), line_(o.line_), closeBrace_(o.closeBrace_)
+{
+    reparentChildren();
+}
+
+Dictionary& Dictionary::operator=(Dictionary&& o) noexcept
+{
+    name_ = std::move(o.name_);
+    parent_ = o.parent_;
+    entries_ = std::move(o.entries_);
+    source_ = std::move(o.source_);
+    line_ = o.line_;
+    closeBrace_ = o.closeBrace_;
+    reparentChildren();
+    return *this;
+}
+
+void Dictionary::reparentChildren()
+{
+    for (auto& e : entries_) {
+        e->owner_ = this;
+        if (e->dict_) e->dict_->parent_ = this;
+    }
+}
+
+Dictionary Dictionary::readFile(const std::string& path, const std::string& displayName)
+{
+    auto file = DictionaryParser::loadFile(path, displayName);
+    Dictionary d(file->name);
+    DictionaryParser::parseInto(d, file);
+    return d;
+}
+
+Dictionary Dictionary::readString(const std::string& text, const std::string& displayName)
+{
+    auto file = std::make_shared<SourceFile>();
+    file->name = displayName;
+    file->text = text;
+    Dictionary d(displayName);
+    DictionaryParser::parseInto(d, file);
+    return d;
+}
+
+const Dictionary& Dictionary::topDict() const
+{
+    const Dictionary* d = this;
+    while (d->parent_) d = d->parent_;
+    return *d;
+}
+
+const Entry* Dictionary::find(const std::string& key) const
+{
+    for (const auto& e : entries_)
+        if (!e->isPattern() && e->keyword() == key) return e.get();
+    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
+        if ((*it)->isPattern() && (*it)->matches(key)) return it->get();
+    return nullptr;
+}
+
+Entry* Dictionary::find(const std::string& key)
+{
+    return const_cast<Entry*>(static_cast<const Dictionary*>(this)->find(key));
+}
+
+const Entry* Dictionary::findScoped(const std::string& key, bool recursive) const
+{
+    if (key.empty()) return nullptr;
+    auto findUp = [](const Dictionary* d, const std::string& k) -> const Entry* {
+        for (; d; d = d->parent_)
+            if (const Entry* e = d->find(k)) return e;
+        return nullptr;
+    };
+    if (const Entry* e = recursive ? findUp(this, key) : find(key)) return e;
+
+    const Dictionary* d = this;
+    std::string rest = key;
+    if (rest[0] == ':' || rest[0] == '/') {
+        d = &topDict();
+        rest.erase(0, 1);
+        recursive = false;
+    } else if (rest[0] == '.' && rest.find('/') == std::string::npos) {
+        std::size_t dots = rest.find_first_not_of('.');
+        if (dots == std::string::npos) return nullptr;
+        for (std::size_t up = 1; up < dots; ++up) {
+            d = d->parent_;
+            if (!d) return nullptr;
+        }
+        rest.erase(0, dots);
+        recursive = false;
+    }
+    char sep = rest.find('/') != std::string::npos ? '/' : '.';
+    std::vector<std::string> parts;
+    std::stringstream ss(rest);
+    for (std::string p; std::getline(ss, p, sep);) parts.push_back(p);
+
+    bool first = true;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const std::string& part = parts[i];
+        if (part == "..") {
+            d = d->parent_;
+            if (!d) return nullptr;
+            first = false;
+            continue;
+        }
+        if (part == "." || part.empty()) continue;
+        const Entry* e = (first && recursive) ? findUp(d, part) : d->find(part);
+        first = false;
+        if (!e) return nullptr;
+        if (i + 1 == parts.size()) return e;
+        if (!e->isDict()) return nullptr;
+        d = &e->dict();
+    }
+    return nullptr;
+}
+
+bool Dictionary::isDict(const std::string& key) const
+{
+    const Entry* e = find(key);
+    return e && e->isDict();
+}
+
+const Entry& Dictionary::entry(const std::string& key) const
+{
+    const Entry* e = find(key);
+    if (!e) failMissing(key);
+    return *e;
+}
+
+const Dictionary& Dictionary::subDict(const std::string& key) const
+{
+    const Entry& e = entry(key);
+    if (!e.isDict())
+        throw FoamError("Entry '" + e.path() + "' is not a dictionary: write it as '" + key +
+                        " { ... }'\n  at " + e.where());
+    return e.dict();
+}
+
+const Dictionary& Dictionary::optionalSubDict(const std::string& key) const
+{
+    const Entry* e = find(key);
+    if (e) return subDict(key);
+    // A stable empty dictionary per requested path: models read defaults from it.
+    static thread_local std::vector<std::unique_ptr<Dictionary>> empties;
+    std::string nm = name_ + "." + key;
+    for (auto& d : empties)
+        if (d->name_ == nm && d->parent_ == this) return *d;
+    empties.push_back(std::make_unique<Dictionary>(nm, this));
+    empties.back()->source_ = source_;
+    return *empties.back();
+}
+
+std::string Dictionary::getWordOf(const std::string& key, const std::vector<std::string>& valid,
+                                  const std::string& def) const
+{
+    std::string v;
+    if (!found(key) && !def.empty()) return def;
+    v = get<std::string>(key);
+    if (std::find(valid.begin(), valid.end(), v) != valid.end()) return v;
+    std::string list;
+    for (const auto& s : valid) list += " " + s;
+    throw FoamError("Unknown value '" + v + "' for '" + entry(key).path() + "'. Valid values are: (" + list +
+                    " )\n  at " + entry(key).where());
+}
+
+std::vector<std::string> Dictionary::keys() const
+{
+    std::vector<std::string> k;
+    for (const auto& e : entries_) k.push_back(e->keyword());
+    return k;
+}
+
+Entry& Dictionary::add(std::unique_ptr<Entry> e)
+{
+    e->owner_ = this;
+    if (e->dict_) e->dict_->parent_ = this;
+    for (auto& old : entries_) {
+        if (old->keyword() != e->keyword() || old->isPattern() != e->isPattern()) continue;
+        if (old->isDict() && e->isDict()) {
+            for (auto& sub : e->dict_->entries_) old->dict_->add(std::move(sub));
+            old->dict_->closeBrace_ = e->dict_->closeBrace_;
+            return *old;
+        }
+        old = std::move(e);
+        return *old;
+    }
+    entries_.push_back(std::move(e));
+    return *entries_.back();
+}
+
+void Dictionary::set(const std::string& key, const std::string& valueText)
+{
+    std::size_t dot = key.find('.');
+    if (dot != std::string::npos) {
+        std::string head = key.substr(0, dot);
+        Entry* e = find(head);
+        if (!e || !e->isDict()) {
+            Token kw;
+            kw.kind = Token::Kind::Word;
+            kw.text = head;
+            auto ne = std::make_unique<Entry>(kw, false);
+            ne->dict_ = std::make_unique<Dictionary>(name_ + "." + head, this);
+            e = &add(std::move(ne));
+        }
+        e->dict().set(key.substr(dot + 1), valueText);
+        return;
+    }
+    Dictionary tmp = readString(key + " " + valueText + ";", name_ + "." + key);
+    for (auto& ne : tmp.entries_) add(std::move(ne));
+}
+
+bool Dictionary::remove(const std::string& key)
+{
+    auto it = std::find_if(entries_.begin(), entries_.end(), [&](const auto& e) { return e->keyword() == key; });
+    if (it == entries_.end()) return false;
+    entries_.erase(it);
+    return true;
+}
+
+void Dictionary::write(std::ostream& os, int indent) const
+{
+    std::string pad(static_cast<std::size_t>(indent) * 4, ' ');
+    for (const auto& e : entries_) {
+        std::string kw = e->isPattern() ? "\"" + e->keyword() + "\"" : e->keyword();
+        if (e->keywordToken().kind == Token::Kind::String && !e->isPattern()) kw = "\"" + e->keyword() + "\"";
+        if (e->isDict()) {
+            os << pad << kw << '\n' << pad << "{\n";
+            e->dict().write(os, indent + 1);
+            os << pad << "}\n";
+        } else {
+            os << pad << kw;
+            if (!e->tokens().empty()) {
+                int width = std::max<int>(static_cast<int>(kw.size()) + 1, 16);
+                os << std::string(static_cast<std::size_t>(width) - kw.size(), ' ') << joinTokens(e->tokens());
+            }
+            os << ";\n";
+        }
+    }
+}
+
+std::string Dictionary::str() const
+{
+    std::ostringstream os;
+    write(os);
+    return os.str();
+}
+
+void Dictionary::failMissing(const std::string& key) const
+{
+    std::ostringstream os;
+    os << "Keyword '" << key << "' is undefined in dictionary '" << name_ << "'";
+    if (source_) os << "\n  file: " << source_->name;
+    if (line_ > 0) os << " (dictionary starting at line " << line_ << ")";
+    os << "\n  Add an entry: " << key << " <value>;";
+    throw FoamError(os.str());
+}
+
+void Dictionary::failValue(const std::string& key, const std::string& requirement) const
+{
+    const Entry& e = entry(key);
+    throw FoamError("Invalid value '" + joinTokens(e.tokens()) + "' for '" + e.path() + "': " + requirement +
+                    "\n  at " + e.where());
+}
+
+std::unique_ptr<Dictionary> Dictionary::clone(const std::string& name, const Dictionary* parent) const
+{
+    auto d = std::make_unique<Dictionary>(name, parent);
+    d->source_ = source_;
+    d->line_ = line_;
+    d->closeBrace_ = closeBrace_;
+    for (const auto& e : entries_) d->entries_.push_back(e->clone(d.get()));
+    return d;
+}
+
+// ---- TokenReader -----------------------------------------------------------
+
+TokenReader::TokenReader(const TokenList& tokens, const Entry& entry) : tokens_(tokens), entry_(entry) {}
+
+const Token& TokenReader::peek() const
+{
+    static const Token end;
+    return pos_ < tokens_.size() ? tokens_[pos_] : end;
+}
+
+const Token& TokenReader::next()
+{
+    const Token& t = peek();
+    if (pos_ < tokens_.size()) ++pos_;
+    return t;
+}
+
+void TokenReader::skipDimensions()
+{
+    if (tokens_.size() >= 2 && tokens_[0].kind == Token::Kind::Word && tokens_[1].kind == Token::Kind::Dimensions)
+        pos_ = 2;
+    else if (!tokens_.empty() && tokens_[0].kind == Token::Kind::Dimensions)
+        pos_ = 1;
+}
+
+void TokenReader::fail(const std::string& expected) const
+{
+    const Token& t = peek();
+    std::string found = t.kind == Token::Kind::End ? "end of entry" : t.describe();
+    std::string where = t.kind == Token::Kind::End ? entry_.where() : t.where();
+    throw FoamError("Wrong type for entry '" + entry_.path() + "': expected " + expected + ", found " + found +
+                    "\n  at " + where);
+}
+
+void TokenReader::expectEnd() const
+{
+    if (!atEnd()) fail("end of entry (one value)");
+}
+
+void TokenReader::expectPunct(char c)
+{
+    if (!peek().isPunct(c)) fail(std::string("'") + c + "'");
+    next();
+}
+
+void readValue(TokenReader& r, double& v)
+{
+    if (r.peek().kind != Token::Kind::Number) r.fail("a number");
+    v = r.next().number;
+}
+
+void readValue(TokenReader& r, long& v)
+{
+    const Token& t = r.peek();
+    if (t.kind != Token::Kind::Number || !t.integer) r.fail("an integer");
+    v = static_cast<long>(r.next().number);
+}
+
+void readValue(TokenReader& r, int& v)
+{
+    long l;
+    readValue(r, l);
+    v = static_cast<int>(l);
+}
+
+void readValue(TokenReader& r, bool& v)
+{
+    const Token& t = r.peek();
+    if (t.kind == Token::Kind::Word) {
+        const std::string& w = t.text;
+        if (w == "on" || w == "yes" || w == "true" || w == "y") { v = true; r.next(); return; }
+        if (w == "off" || w == "no" || w == "false" || w == "n" || w == "none") { v = false; r.next(); return; }
+    } else if (t.kind == Token::Kind::Number && t.integer && (t.number == 0 || t.number == 1)) {
+        v = t.number == 1;
+        r.next();
+        return;
+    }
+    r.fail("a switch (on/off, yes/no, true/false)");
+}
+
+void readValue(TokenReader& r, std::string& v)
+{
+    const Token& t = r.peek();
+    if (t.kind != Token::Kind::Word && t.kind != Token::Kind::String) r.fail("a word");
+    v = r.next().text;
+}
+
+void readValue(TokenReader& r, Vector& v)
+{
+    r.expectPunct('(');
+    readValue(r, v.x);
+    readValue(r, v.y);
+    readValue(r, v.z);
+    r.expectPunct(')');
+}
+
+} // namespace mps

@@ -1,0 +1,18 @@
+#pragma once
+// Text-preserving edits of a dictionary file: change one entry's value, add
+// or remove an entry, leaving every other byte (comments, layout) untouched.
+
+#include <string>
+
+namespace mps {
+
+// Returns the file text with `key` (scoped with '.' or '/') set to `value`.
+// Missing parent dictionaries are created. Throws when the entry lives in an
+// #include'd file (edit that file instead).
+std::string setEntryText(const std::string& text, const std::string& fileName, const std::string& key,
+                         const std::string& value);
+
+// Returns the file text without the entry `key`; throws if it is absent.
+std::string removeEntryText(const std::string& text, const std::string& fileName, const std::string& key);
+
+} // namespace mps
