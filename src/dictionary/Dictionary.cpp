@@ -49,7 +49,8 @@ Dictionary::Dictionary(std::string name, const Dictionary* parent) : name_(std::
 
 Dictionary::Dictionary(Dictionary&& o) noexcept
     : name_(std::move(o.name_)), parent_(o.parent_), entries_(std::move(o.entries_)),
-      source_(std::move(o.source_)), line_(o.line_), closeBrace_(o.closeBrace_)
+      source_(std::move(o.source_)), line_(o.line_), closeBrace_(o.closeBrace_),
+      absentSubDicts_(std::move(o.absentSubDicts_))
 {
     reparentChildren();
 }
@@ -62,12 +63,14 @@ Dictionary& Dictionary::operator=(Dictionary&& o) noexcept
     source_ = std::move(o.source_);
     line_ = o.line_;
     closeBrace_ = o.closeBrace_;
+    absentSubDicts_ = std::move(o.absentSubDicts_);
     reparentChildren();
     return *this;
 }
 
 void Dictionary::reparentChildren()
 {
+    for (auto& d : absentSubDicts_) d->parent_ = this;
     for (auto& e : entries_) {
         e->owner_ = this;
         if (e->dict_) e->dict_->parent_ = this;
@@ -190,14 +193,13 @@ const Dictionary& Dictionary::optionalSubDict(const std::string& key) const
 {
     const Entry* e = find(key);
     if (e) return subDict(key);
-    // A stable empty dictionary per requested path: models read defaults from it.
-    static thread_local std::vector<std::unique_ptr<Dictionary>> empties;
+    // An empty dictionary named as if present: models read their defaults from it.
     std::string nm = name_ + "." + key;
-    for (auto& d : empties)
-        if (d->name_ == nm && d->parent_ == this) return *d;
-    empties.push_back(std::make_unique<Dictionary>(nm, this));
-    empties.back()->source_ = source_;
-    return *empties.back();
+    for (auto& d : absentSubDicts_)
+        if (d->name_ == nm) return *d;
+    absentSubDicts_.push_back(std::make_unique<Dictionary>(nm, this));
+    absentSubDicts_.back()->source_ = source_;
+    return *absentSubDicts_.back();
 }
 
 std::string Dictionary::getWordOf(const std::string& key, const std::vector<std::string>& valid,

@@ -152,6 +152,8 @@ private:
     std::shared_ptr<const SourceFile> source_;
     int line_ = 0;                   // line of '{' (0 for a file's top level)
     std::size_t closeBrace_ = std::string::npos;  // offset of '}' in source_ (npos at top level)
+    // Empty stand-ins handed out by optionalSubDict, owned here so they live as long as this.
+    mutable std::vector<std::unique_ptr<Dictionary>> absentSubDicts_;
 };
 
 // ---- value reading -------------------------------------------------------

@@ -1,0 +1,65 @@
+// Surface-vector criterion, the paper's new method (METHOD.md eq. 15-16):
+// F_i = D/n0 Σ (r_i - r_j)/|r_ij| W_ij over every neighbour (walls and dummies
+// included, so fluid at a wall is not taken for surface). Applied only in the
+// band lowerBound n0 < n* < upperBound n0: below it is surface outright, above
+// it interior outright.
+
+#include "FreeSurfaceModel.hpp"
+#include "mpsOperators/Operators.hpp"
+
+#include <cmath>
+
+namespace mps {
+
+class SurfaceVectorSurface : public FreeSurfaceModel {
+public:
+    SurfaceVectorSurface(const Dictionary& coeffs, const MpsParameters& params)
+        : n0_(params.numberDensity.n0), re_(params.reNumberDensity),
+          alpha_(coeffs.getCheckedOrDefault<double>("alpha", 0.5, [](const double& v) { return v > 0; },
+                                                    "alpha must be > 0")),
+          lower_(coeffs.getCheckedOrDefault<double>("lowerBound", 0.8, [](const double& v) { return v > 0 && v < 1; },
+                                                    "lowerBound must be in (0, 1)")),
+          upper_(coeffs.getCheckedOrDefault<double>("upperBound", 0.97,
+                                                    [](const double& v) { return v > 0 && v <= 1; },
+                                                    "upperBound must be in (0, 1]"))
+    {
+        if (lower_ >= upper_) coeffs.failValue("lowerBound", "lowerBound must be below upperBound");
+    }
+
+    void detect(MpsFields& f) const override
+    {
+        const Particles& P = f.particles;
+        const std::size_t n = P.nUnknowns();
+        const double re2 = re_ * re_, c = dimension / n0_;
+        f.surfaceVector.resize(n);
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) {
+            double fx = 0, fy = 0;
+            for (const int* it = f.neighbours.begin(i); it != f.neighbours.end(i); ++it) {
+                double dx = P.x[i] - P.x[*it], dy = P.y[i] - P.y[*it];
+                double r2 = dx * dx + dy * dy;
+                if (r2 >= re2 || r2 <= 0) continue;
+                double r = std::sqrt(r2);
+                double w = weight(r, re_) / r;
+                fx += dx * w;
+                fy += dy * w;
+            }
+            double F = c * std::sqrt(fx * fx + fy * fy);
+            f.surfaceVector[i] = F;
+            double ratio = f.n[i] / n0_;
+            f.surface[i] = ratio <= lower_ || (ratio < upper_ && F > alpha_);
+        }
+    }
+    std::string describe() const override
+    {
+        return "surfaceVector (eq. 15-16), alpha " + std::to_string(alpha_) + ", bounds " + std::to_string(lower_) +
+               " " + std::to_string(upper_);
+    }
+
+private:
+    double n0_, re_, alpha_, lower_, upper_;
+};
+
+MPS_ADD_TO_RUN_TIME_SELECTION_TABLE(FreeSurfaceModel, SurfaceVectorSurface, surfaceVector)
+
+} // namespace mps

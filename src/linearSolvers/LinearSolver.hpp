@@ -1,0 +1,48 @@
+#pragma once
+// Linear solvers for the pressure Poisson equation, configured OpenFOAM
+// style in system/mpsSolution:
+//     solvers { p { solver PCG; preconditioner diagonal; tolerance 1e-8; relTol 0; maxIter 1000; } }
+// The matrix is the negated PPE: symmetric positive definite.
+
+#include "runTimeSelection/RunTimeSelection.hpp"
+
+#include <Eigen/Sparse>
+
+namespace mps {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+struct SolverPerformance {
+    std::string solver;
+    double initialResidual = 0;   // |b - A x0| / |b|
+    double finalResidual = 0;     // |b - A x| / |b|
+    int iterations = 0;
+    bool converged = false;
+};
+
+class LinearSolver {
+public:
+    using Table = RunTimeSelectionTable<LinearSolver, const Dictionary&>;
+    virtual ~LinearSolver() = default;
+
+    // `dict` is the field's dictionary (solvers.p), as in OpenFOAM.
+    static std::unique_ptr<LinearSolver> New(const Dictionary& dict);
+
+    // Solves A x = b starting from x (warm start).
+    SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x);
+
+    const std::string& name() const { return name_; }
+
+protected:
+    explicit LinearSolver(const Dictionary& dict, std::string name);
+    // Iterates to relative residual `target`; returns iterations (0 for direct).
+    virtual int iterate(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double target) = 0;
+
+    double tolerance_, relTol_;
+    int maxIter_;
+
+private:
+    std::string name_;
+};
+
+} // namespace mps

@@ -1,0 +1,27 @@
+#pragma once
+// The MPS kernel (METHOD.md, paper eq. 3) and the lattice constants n0, λ, N0.
+
+#include <algorithm>
+
+namespace mps {
+
+// W(r) = re/r - 1 for r < re. Coincident particles would make it infinite;
+// below `guardFraction * re` the distance is held at that value.
+constexpr double kernelGuardFraction = 0.01;
+
+inline double weight(double r, double re)
+{
+    if (r >= re) return 0.0;
+    return re / std::max(r, kernelGuardFraction * re) - 1.0;
+}
+
+struct LatticeConstants {
+    double n0 = 0;       // number density of an interior particle
+    double lambda = 0;   // Σ W r² / Σ W (Laplacian), in m²
+    double N0 = 0;       // neighbour count within re
+};
+
+// Constants of an interior particle of the square lattice of spacing l0, D = 2.
+LatticeConstants latticeConstants(double l0, double re);
+
+} // namespace mps

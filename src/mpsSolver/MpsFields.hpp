@@ -1,0 +1,33 @@
+#pragma once
+// What the model families see: the MPS constants of the case and the
+// per-particle working fields of the current step.
+
+#include "mpsOperators/Kernel.hpp"
+#include "particles/NeighbourList.hpp"
+#include "particles/Particles.hpp"
+
+#include <vector>
+
+namespace mps {
+
+// Radii (absolute, m) and the lattice constants of each radius.
+struct MpsParameters {
+    double l0 = 0;
+    double reNumberDensity = 0, reGradient = 0, reLaplacian = 0;
+    LatticeConstants numberDensity, gradient, laplacian;
+};
+
+struct MpsFields {
+    Particles particles;
+    NeighbourList neighbours;       // rows: fluid and wall particles
+    std::vector<double> n;          // n* at the number-density radius (unknown rows)
+    std::vector<int> count;         // neighbour count (only when a model needs it)
+    std::vector<double> divU;       // ∇·u* (only when the source needs it)
+    std::vector<char> surface;      // free-surface flag, Dirichlet p = 0 (unknown rows)
+    std::vector<double> surfaceVector;  // |F| (surfaceVector model only)
+    // Neighbours with index >= this are left out of the pressure gradient
+    // (the dummies, when they carry no pressure).
+    std::size_t gradientLimit = 0;
+};
+
+} // namespace mps

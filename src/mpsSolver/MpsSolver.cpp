@@ -1,0 +1,240 @@
+#include "MpsSolver.hpp"
+#include "mpsOperators/Operators.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+namespace mps {
+
+namespace {
+const auto positive = [](const double& v) { return v > 0; };
+const auto nonNegative = [](const double& v) { return v >= 0; };
+} // namespace
+
+MpsSolver::MpsSolver(Time& time) : time_(time)
+{
+    readProperties();
+    readSchemes();
+    readSolution();
+    motion_ = MotionModel::New(time_.caseDir());
+    readStartTime();
+    associateDummies();
+}
+
+void MpsSolver::readProperties()
+{
+    Dictionary transport = Dictionary::readFile(time_.path("constant/transportProperties"), "constant/transportProperties");
+    phys_.rho = transport.getChecked<double>("rho", positive, "density must be > 0");
+    phys_.nu = transport.getChecked<double>("nu", nonNegative, "kinematic viscosity must be >= 0 (0 switches viscosity off)");
+    Dictionary g = Dictionary::readFile(time_.path("constant/g"), "constant/g");
+    phys_.g = g.get<Vector>("value");
+
+    Dictionary pp = Dictionary::readFile(time_.path("constant/particleProperties"), "constant/particleProperties");
+    params_.l0 = pp.getChecked<double>("l0", positive, "particle spacing must be > 0");
+    domainMin_ = pp.get<Vector>("domainMin");
+    domainMax_ = pp.get<Vector>("domainMax");
+}
+
+void MpsSolver::readSchemes()
+{
+    Dictionary schemes = Dictionary::readFile(time_.path("system/mpsSchemes"), "system/mpsSchemes");
+    const Dictionary& radii = schemes.optionalSubDict("radii");
+    auto radius = [&](const char* key, double def) {
+        return params_.l0 * radii.getCheckedOrDefault<double>(key, def, [](const double& v) { return v >= 1.0 && v <= 6.0; },
+                                                              "radius (in units of l0) must be in [1, 6]");
+    };
+    params_.reNumberDensity = radius("numberDensity", 2.1);
+    params_.reGradient = radius("gradient", 2.1);
+    params_.reLaplacian = radius("laplacian", 4.0);
+    params_.numberDensity = latticeConstants(params_.l0, params_.reNumberDensity);
+    params_.gradient = latticeConstants(params_.l0, params_.reGradient);
+    params_.laplacian = latticeConstants(params_.l0, params_.reLaplacian);
+
+    source_ = PpeSourceModel::New(schemes, params_);
+    freeSurface_ = FreeSurfaceModel::New(schemes, params_);
+    gradient_ = PressureGradientModel::New(schemes, params_);
+}
+
+void MpsSolver::readSolution()
+{
+    Dictionary sol = Dictionary::readFile(time_.path("system/mpsSolution"), "system/mpsSolution");
+    const Dictionary& p = sol.subDict("solvers").subDict("p");
+    solver_ = LinearSolver::New(p);
+    settings_.stopOnSolverFailure = p.getWordOf("onFailure", {"fatal", "warn"}, "fatal") == "fatal";
+
+    const Dictionary& m = sol.optionalSubDict("MPS");
+    const Dictionary& c = m.optionalSubDict("collision");
+    settings_.collision = c.getOrDefault<bool>("active", true);
+    settings_.collisionDistance = c.getCheckedOrDefault<double>("distance", 0.8, [](const double& v) { return v > 0 && v < 1; },
+                                                                "collision distance (× l0) must be in (0, 1)");
+    settings_.restitution = c.getCheckedOrDefault<double>("restitution", 0.2, [](const double& v) { return v >= 0 && v <= 1; },
+                                                          "restitution must be in [0, 1]");
+    settings_.compressibility = m.getCheckedOrDefault<double>("quasiCompressibility", 1e-8, nonNegative,
+                                                              "quasiCompressibility (Pa^-1) must be >= 0");
+    settings_.dummyPressure = m.getWordOf("dummyPressure", {"hydrostatic", "none"}, "hydrostatic") == "hydrostatic";
+    settings_.detachedGroupsZero = m.getWordOf("detachedGroups", {"zeroPressure", "none"}, "zeroPressure") == "zeroPressure";
+    settings_.neighbourSkin = m.getCheckedOrDefault<double>("neighbourSkin", 0.5, nonNegative, "neighbourSkin (× l0) must be >= 0");
+    double height = std::max(domainMax_.y - domainMin_.y, params_.l0);
+    double gmag = mag(phys_.g);
+    settings_.maxSpeed = m.getCheckedOrDefault<double>("maxSpeed", 10.0 * std::sqrt(2.0 * std::max(gmag, 1.0) * height),
+                                                       positive, "maxSpeed (m/s) must be > 0");
+}
+
+void MpsSolver::setDeltaT()
+{
+    if (time_.adjustTimeStep()) {
+        double umax = maxSpeed();
+        double dt = time_.maxDeltaT();
+        if (umax > 0) dt = std::min(dt, time_.maxCo() * params_.l0 / umax);
+        // Growth is limited as in OpenFOAM so one calm step cannot jump Δt.
+        dt = std::min(dt, 1.2 * time_.deltaT());
+        time_.setDeltaT(dt);
+    } else {
+        time_.setDeltaT(time_.controlDict().get<double>("deltaT"));
+    }
+}
+
+double MpsSolver::maxSpeed() const
+{
+    const Particles& P = f_.particles;
+    double m2 = 0;
+#pragma omp parallel for reduction(max : m2)
+    for (std::size_t i = 0; i < P.nFluid; ++i) m2 = std::max(m2, P.u[i] * P.u[i] + P.v[i] * P.v[i]);
+    return std::sqrt(m2);
+}
+
+void MpsSolver::printSetup(std::ostream& os) const
+{
+    const Particles& P = f_.particles;
+    os << "Particles: " << P.nFluid << " fluid, " << P.nWall << " wall, " << P.nDummy << " dummy (" << P.size()
+       << " in all), l0 = " << params_.l0 << " m\n";
+    os << "Radii: numberDensity " << params_.reNumberDensity / params_.l0 << " l0 (n0 = " << params_.numberDensity.n0
+       << "), gradient " << params_.reGradient / params_.l0 << " l0 (n0 = " << params_.gradient.n0 << "), laplacian "
+       << params_.reLaplacian / params_.l0 << " l0 (n0 = " << params_.laplacian.n0
+       << ", lambda = " << params_.laplacian.lambda / (params_.l0 * params_.l0) << " l0^2)\n";
+    os << "ppeSourceModel         " << source_->describe() << '\n'
+       << "freeSurfaceModel       " << freeSurface_->describe() << '\n'
+       << "pressureGradientModel  " << gradient_->describe() << '\n'
+       << "p solver               " << solver_->name() << '\n';
+    os << "Active effects:\n    gravity (" << phys_.g.x << ' ' << phys_.g.y << ") m/s^2\n    pressure (PPE)\n";
+    if (viscosityActive()) os << "    viscosity, nu = " << phys_.nu << " m^2/s\n";
+    if (motionActive()) os << "    tank motion, " << motion_->describe() << '\n';
+    if (settings_.collision)
+        os << "    collision correction below " << settings_.collisionDistance << " l0, restitution " << settings_.restitution << '\n';
+    if (settings_.compressibility > 0) os << "    quasi-compressibility " << settings_.compressibility << " Pa^-1\n";
+    if (settings_.dummyPressure) os << "    dummy-particle pressure in the gradient (wall + rho g dy)\n";
+    os << "Inactive effects (not computed):\n";
+    if (!viscosityActive()) os << "    viscosity (nu = 0)\n";
+    if (!motionActive()) os << "    tank motion (solidBodyMotionFunction none)\n";
+    if (!settings_.collision) os << "    collision correction\n";
+    if (settings_.compressibility == 0) os << "    quasi-compressibility\n";
+    if (!settings_.dummyPressure) os << "    dummy-particle pressure\n";
+    os << "Safety limits: fluid inside (" << domainMin_.x << ' ' << domainMin_.y << ") - (" << domainMax_.x << ' '
+       << domainMax_.y << "), speed below " << settings_.maxSpeed << " m/s, finite values\n\n";
+}
+
+void MpsSolver::step()
+{
+    Particles& P = f_.particles;
+    lastGood_ = P;  // copy-assign reuses capacity: no allocation after the first step
+    lastGoodSurface_ = f_.surface;
+    const double dt = time_.deltaT();
+    lastGoodTime_ = time_.value() - dt;
+    lastGoodIndex_ = time_.timeIndex() - 1;
+    lastGoodDeltaT_ = dt;
+
+    searchNeighbours();
+    if (motionActive()) moveBoundary(time_.value());
+    explicitStep(dt);
+    if (settings_.collision) collide(dt);
+    rebuildIfMovedTooFar();
+    computeNumberDensity();
+    detectFreeSurface();
+    if (settings_.detachedGroupsZero) zeroDetachedGroups();
+    assemblePressureMatrix(dt);
+    solvePressure();
+    correct(dt);
+    checkSafetyLimits();
+    ++steps_;
+}
+
+void MpsSolver::searchNeighbours()
+{
+    auto s = profile_.time(Stage::neighbourSearch);
+    const Particles& P = f_.particles;
+    double re = std::max({params_.reNumberDensity, params_.reGradient, params_.reLaplacian});
+    f_.neighbours.build(P.x, P.y, P.nUnknowns(), re + settings_.neighbourSkin * params_.l0);
+}
+
+void MpsSolver::rebuildIfMovedTooFar()
+{
+    // The list holds pairs within re + skin at the step's start; it stays
+    // complete while no particle has moved more than skin/2 since.
+    const Particles& P = f_.particles;
+    const auto& bx = f_.neighbours.builtX();
+    const auto& by = f_.neighbours.builtY();
+    double m2 = 0;
+#pragma omp parallel for reduction(max : m2)
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        double dx = P.x[i] - bx[i], dy = P.y[i] - by[i];
+        m2 = std::max(m2, dx * dx + dy * dy);
+    }
+    double half = 0.5 * settings_.neighbourSkin * params_.l0;
+    if (m2 > half * half) searchNeighbours();
+}
+
+void MpsSolver::computeNumberDensity()
+{
+    auto s = profile_.time(Stage::numberDensity);
+    const Particles& P = f_.particles;
+    numberDensity(P.x, P.y, f_.neighbours, P.nUnknowns(), params_.reNumberDensity, f_.n);
+    if (freeSurface_->needsNeighbourCount())
+        neighbourCount(P.x, P.y, f_.neighbours, P.nUnknowns(), params_.reNumberDensity, f_.count);
+}
+
+void MpsSolver::detectFreeSurface()
+{
+    auto s = profile_.time(Stage::freeSurface);
+    freeSurface_->detect(f_);
+}
+
+void MpsSolver::zeroDetachedGroups()
+{
+    // Each connected group of PPE unknowns must touch a p = 0 particle, or the
+    // matrix is singular; a group that does not (a blob the detector missed)
+    // is set to p = 0.
+    auto s = profile_.time(Stage::freeSurface);
+    const Particles& P = f_.particles;
+    const std::size_t n = P.nUnknowns();
+    const double re2 = params_.reLaplacian * params_.reLaplacian;
+    std::fill(group_.begin(), group_.end(), -1);
+    int g = 0;
+    for (std::size_t seed = 0; seed < n; ++seed) {
+        if (f_.surface[seed] || group_[seed] >= 0) continue;
+        bool anchored = false;
+        std::size_t head = 0, tail = 0;
+        queue_[tail++] = static_cast<int>(seed);
+        group_[seed] = g;
+        while (head < tail) {
+            std::size_t i = static_cast<std::size_t>(queue_[head++]);
+            for (const int* it = f_.neighbours.begin(i); it != f_.neighbours.end(i); ++it) {
+                std::size_t j = static_cast<std::size_t>(*it);
+                if (j >= n) continue;
+                double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+                if (dx * dx + dy * dy >= re2) continue;
+                if (f_.surface[j]) {
+                    anchored = true;
+                } else if (group_[j] < 0) {
+                    group_[j] = g;
+                    queue_[tail++] = static_cast<int>(j);
+                }
+            }
+        }
+        if (!anchored)
+            for (std::size_t k = 0; k < tail; ++k) f_.surface[static_cast<std::size_t>(queue_[k])] = 1;
+        ++g;
+    }
+}
+
+} // namespace mps

@@ -1,0 +1,124 @@
+#pragma once
+// The semi-implicit MPS step of METHOD.md with the practices of its section
+// "Needed in practice". One file per algorithm step, OpenFOAM-style:
+// explicitStep.cpp, collision.cpp, pressure.cpp (assembly and solve),
+// correction.cpp, safetyLimits.cpp, MpsSolverIO.cpp.
+
+#include "StageProfile.hpp"
+#include "MpsFields.hpp"
+#include "caseIO/Time.hpp"
+#include "freeSurface/FreeSurfaceModel.hpp"
+#include "linearSolvers/LinearSolver.hpp"
+#include "motion/MotionModel.hpp"
+#include "ppeSource/PpeSourceModel.hpp"
+#include "pressureGradient/PressureGradientModel.hpp"
+
+#include <iosfwd>
+#include <memory>
+
+namespace mps {
+
+struct PhysicalProperties {
+    double rho = 1000;
+    double nu = 0;
+    Vector g{0, -9.81, 0};
+};
+
+// Settings of system/mpsSolution's MPS dictionary (defaults in MpsSolver.cpp).
+struct MpsSettings {
+    bool collision = true;
+    double collisionDistance = 0.8;   // × l0
+    double restitution = 0.2;
+    double compressibility = 1e-8;    // Pa⁻¹, diagonal term κ ρ/Δt²
+    bool dummyPressure = true;        // dummies carry wall pressure + ρ g Δy in the gradient
+    bool detachedGroupsZero = true;   // a PPE group with no p = 0 particle is set to p = 0
+    double neighbourSkin = 0.5;       // × l0, list radius margin
+    double maxSpeed = 0;              // m/s, 0 = derived from the domain height
+    bool stopOnSolverFailure = true;  // solvers.p.onFailure fatal|warn
+};
+
+class MpsSolver {
+public:
+    explicit MpsSolver(Time& time);
+
+    // Logs the models, the active and inactive effects and the particle counts.
+    void printSetup(std::ostream& os) const;
+
+    // Chooses Δt (fixed or from maxCo) and passes it to Time; call before Time::increment.
+    void setDeltaT();
+    // Advances from the previous time to time_.value(). Throws FoamError on a
+    // safety-limit stop, after writing the last good state.
+    void step();
+    // Writes the current state as a time folder (atomically).
+    void write();
+
+    const MpsFields& fields() const { return f_; }
+    MpsFields& fields() { return f_; }
+    const MpsParameters& parameters() const { return params_; }
+    const PhysicalProperties& physics() const { return phys_; }
+    const MpsSettings& settings() const { return settings_; }
+    const StageProfile& profile() const { return profile_; }
+    const SolverPerformance& lastSolve() const { return lastSolve_; }
+    double maxSpeed() const;
+    long totalSolverIterations() const { return totalIterations_; }
+    long steps() const { return steps_; }
+    bool viscosityActive() const { return phys_.nu > 0; }
+    bool motionActive() const { return motion_->moving(); }
+    const MotionModel& motion() const { return *motion_; }
+
+    // Domain the fluid must stay in (from constant/particleProperties).
+    Vector domainMin() const { return domainMin_; }
+    Vector domainMax() const { return domainMax_; }
+
+private:
+    void readProperties();
+    void readSchemes();
+    void readSolution();
+    void readStartTime();
+    void associateDummies();
+
+    void searchNeighbours();
+    void moveBoundary(double t);
+    void explicitStep(double dt);
+    void collide(double dt);
+    void rebuildIfMovedTooFar();
+    void computeNumberDensity();
+    void detectFreeSurface();
+    void zeroDetachedGroups();
+    void assemblePressureMatrix(double dt);
+    void solvePressure();
+    void setDummyPressure();
+    void correct(double dt);
+    void checkSafetyLimits();
+    void writeState(const Particles& P, const std::vector<char>& surface, double t, long index, double dt);
+
+    Time& time_;
+    PhysicalProperties phys_;
+    MpsParameters params_;
+    MpsSettings settings_;
+    Vector domainMin_, domainMax_;
+
+    std::unique_ptr<PpeSourceModel> source_;
+    std::unique_ptr<FreeSurfaceModel> freeSurface_;
+    std::unique_ptr<PressureGradientModel> gradient_;
+    std::unique_ptr<LinearSolver> solver_;
+    std::unique_ptr<MotionModel> motion_;
+
+    MpsFields f_;
+    std::vector<double> x0_, y0_;        // rest positions of wall and dummy particles
+    std::vector<int> dummyWall_;         // nearest wall particle of each dummy
+    std::vector<double> ustar_, vstar_, lapU_, lapV_, gx_, gy_, du_, dv_, b_;
+    std::vector<int> group_, queue_;
+    SparseMatrix A_;
+    Eigen::VectorXd rhs_, sol_;
+    SolverPerformance lastSolve_;
+    StageProfile profile_;
+
+    Particles lastGood_;                 // state before the current step
+    std::vector<char> lastGoodSurface_;
+    double lastGoodTime_ = 0, lastGoodDeltaT_ = 0;
+    long lastGoodIndex_ = 0;
+    long totalIterations_ = 0, steps_ = 0;
+};
+
+} // namespace mps

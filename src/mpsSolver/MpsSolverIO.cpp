@@ -1,0 +1,157 @@
+// Reading the start time and writing time folders (fields in OpenFOAM's
+// format plus uniform/time for restarts).
+
+#include "MpsSolver.hpp"
+#include "caseIO/FieldIO.hpp"
+#include "caseIO/TimeFolders.hpp"
+#include "particles/NeighbourList.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace mps {
+
+void MpsSolver::readStartTime()
+{
+    removeStaleTemporaries(time_.caseDir());
+    const std::string dir = time_.path(time_.startTimeName());
+    auto field = [&](const char* name) {
+        std::string p = (fs::path(dir) / name).string();
+        if (!fs::exists(p))
+            throw FoamError("Cannot find field '" + std::string(name) + "' in time folder " + time_.startTimeName() +
+                            " (" + p + ")\n  Generate the initial time with mpsBlockParticles.");
+        return p;
+    };
+    Particles& P = f_.particles;
+    readVectorField(field("positions"), P.x, P.y);
+    const std::size_t n = P.x.size();
+    P.type = readLabelField(field("particleType"));
+    std::vector<double> uy;
+    readVectorField(field("U"), P.u, uy);
+    P.v = uy;
+    P.p = readScalarField(field("p"));
+    auto check = [&](std::size_t m, const char* name) {
+        if (m != n)
+            throw FoamError("Field '" + std::string(name) + "' in time " + time_.startTimeName() + " has " +
+                            std::to_string(m) + " values but positions has " + std::to_string(n));
+    };
+    check(P.type.size(), "particleType");
+    check(P.u.size(), "U");
+    check(P.p.size(), "p");
+    P.countTypes();
+
+    const std::size_t nu = P.nUnknowns(), nf = P.nFluid;
+    for (std::size_t i = 0; i < nf; ++i)
+        if (P.x[i] < domainMin_.x || P.x[i] > domainMax_.x || P.y[i] < domainMin_.y || P.y[i] > domainMax_.y)
+            throw FoamError("Fluid particle " + std::to_string(i) + " at (" + std::to_string(P.x[i]) + " " +
+                            std::to_string(P.y[i]) + ") in time " + time_.startTimeName() +
+                            " is outside the tank given by constant/particleProperties (domainMin, domainMax)");
+
+    fs::path timeFile = fs::path(dir) / "uniform/time";
+    if (fs::exists(timeFile)) {
+        Dictionary td = Dictionary::readFile(timeFile.string(), time_.startTimeName() + "/uniform/time");
+        time_.restoreState(td.getOrDefault<long>("index", 0), td.getOrDefault<double>("deltaT", 0.0));
+    }
+
+    // Rest positions of the boundary, so the motion law places it from there.
+    x0_.resize(P.size() - nf);
+    y0_.resize(P.size() - nf);
+    RigidMotion m = motion_->at(time_.value());
+    for (std::size_t i = nf; i < P.size(); ++i) motion_->restPosition(m, P.x[i], P.y[i], x0_[i - nf], y0_[i - nf]);
+
+    // Work arrays sized once: the time loop allocates nothing after this.
+    f_.n.assign(nu, 0);
+    f_.count.assign(nu, 0);
+    f_.divU.assign(nu, 0);
+    f_.surface.assign(nu, 0);
+    f_.surfaceVector.assign(nu, 0);
+    f_.gradientLimit = settings_.dummyPressure ? P.size() : nu;
+    ustar_.assign(nf, 0);
+    vstar_.assign(nf, 0);
+    lapU_.assign(nf, 0);
+    lapV_.assign(nf, 0);
+    gx_.assign(nf, 0);
+    gy_.assign(nf, 0);
+    du_.assign(nf, 0);
+    dv_.assign(nf, 0);
+    b_.assign(nu, 0);
+    group_.assign(nu, -1);
+    queue_.assign(nu, 0);
+    rhs_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nu));
+    sol_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nu));
+    lastGood_ = P;
+    lastGoodSurface_ = f_.surface;
+}
+
+void MpsSolver::associateDummies()
+{
+    // Nearest wall particle of each dummy, found once: the tank is rigid.
+    const Particles& P = f_.particles;
+    const std::size_t nf = P.nFluid, nu = P.nUnknowns();
+    dummyWall_.assign(P.nDummy, -1);
+    if (P.nDummy == 0) return;
+    if (P.nWall == 0) throw FoamError("The case has dummy particles but no wall particles");
+    // Search with dummies first so they are the list's rows.
+    std::vector<double> x, y;
+    for (std::size_t i = nu; i < P.size(); ++i) { x.push_back(P.x[i]); y.push_back(P.y[i]); }
+    for (std::size_t i = nf; i < nu; ++i) { x.push_back(P.x[i]); y.push_back(P.y[i]); }
+    double radius = 4.5 * params_.l0;
+    for (int attempt = 0; attempt < 6; ++attempt, radius *= 2) {
+        NeighbourList nl;
+        nl.build(x, y, P.nDummy, radius);
+        bool all = true;
+        for (std::size_t k = 0; k < P.nDummy; ++k) {
+            double best = std::numeric_limits<double>::max();
+            for (const int* it = nl.begin(k); it != nl.end(k); ++it) {
+                std::size_t j = static_cast<std::size_t>(*it);
+                if (j < P.nDummy) continue;
+                double dx = x[j] - x[k], dy = y[j] - y[k], d2 = dx * dx + dy * dy;
+                if (d2 < best) {
+                    best = d2;
+                    dummyWall_[k] = static_cast<int>(nf + (j - P.nDummy));
+                }
+            }
+            all = all && dummyWall_[k] >= 0;
+        }
+        if (all) return;
+    }
+    throw FoamError("A dummy particle has no wall particle within " + std::to_string(radius / params_.l0) +
+                    " l0; check the tank in system/mpsBlockParticlesDict");
+}
+
+void MpsSolver::write()
+{
+    auto s = profile_.time(Stage::output);
+    writeState(f_.particles, f_.surface, time_.value(), time_.timeIndex(), time_.deltaT());
+}
+
+void MpsSolver::writeState(const Particles& P, const std::vector<char>& surface, double t, long index, double dt)
+{
+    const std::string name = time_.timeName(t);
+    const WriteFormat fmt = time_.writeFormat();
+    const int prec = time_.writePrecision();
+    writeTimeFolderAtomically(time_.caseDir(), name, [&](const std::string& dir) {
+        auto header = [&](const char* cls, const char* obj) { return FieldHeader{cls, obj, name, fmt}; };
+        writeVectorField(dir + "/positions", header("vectorField", "positions"), P.x, P.y, prec);
+        writeVectorField(dir + "/U", header("vectorField", "U"), P.u, P.v, prec);
+        writeScalarField(dir + "/p", header("scalarField", "p"), P.p, prec);
+        writeLabelField(dir + "/particleType", header("labelField", "particleType"), P.type);
+        std::vector<int> fs(P.size(), 0);
+        for (std::size_t i = 0; i < surface.size() && i < fs.size(); ++i) fs[i] = surface[i];
+        writeLabelField(dir + "/freeSurface", header("labelField", "freeSurface"), fs);
+        fs::create_directories(dir + "/uniform");
+        std::ofstream os(dir + "/uniform/time");
+        os << foamFileHeader({"dictionary", "time", name + "/uniform", WriteFormat::ascii}) << std::setprecision(17)
+           << "value           " << t << ";\nname            \"" << name << "\";\nindex           " << index
+           << ";\ndeltaT          " << dt << ";\n";
+        if (!os) throw FoamError("Cannot write " + dir + "/uniform/time");
+    });
+    time_.purge(name);
+}
+
+} // namespace mps

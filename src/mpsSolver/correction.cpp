@@ -1,0 +1,71 @@
+// Step 5 of METHOD.md: u^{n+1} = u* - Δt/ρ ∇p^{n+1}, r^{n+1} = r* + Δt (u^{n+1} - u*).
+// (The paper's eq. 11, r* + Δt u^{n+1}, would count the move twice.)
+// Then the safety limits: a run that went wrong stops with the particle named.
+
+#include "MpsSolver.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace mps {
+
+void MpsSolver::correct(double dt)
+{
+    auto s = profile_.time(Stage::correction);
+    Particles& P = f_.particles;
+    gradient_->gradient(f_, P.p, gx_, gy_);
+    const double k = dt / phys_.rho;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P.nFluid; ++i) {
+        double du = -k * gx_[i], dv = -k * gy_[i];
+        P.u[i] += du;
+        P.v[i] += dv;
+        P.x[i] += dt * du;
+        P.y[i] += dt * dv;
+    }
+}
+
+void MpsSolver::checkSafetyLimits()
+{
+    const Particles& P = f_.particles;
+    const double vmax2 = settings_.maxSpeed * settings_.maxSpeed;
+    const double tol = 0.5 * params_.l0;
+    long bad = -1;
+    int cause = 0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < P.nFluid; ++i) {
+        int c = 0;
+        double sp2 = P.u[i] * P.u[i] + P.v[i] * P.v[i];
+        if (!std::isfinite(P.x[i]) || !std::isfinite(P.y[i]) || !std::isfinite(sp2) || !std::isfinite(P.p[i]))
+            c = 1;
+        else if (P.x[i] < domainMin_.x - tol || P.x[i] > domainMax_.x + tol || P.y[i] < domainMin_.y - tol ||
+                 P.y[i] > domainMax_.y + tol)
+            c = 2;
+        else if (sp2 > vmax2)
+            c = 3;
+        if (c) {
+#pragma omp critical
+            if (bad < 0 || static_cast<long>(i) < bad) {
+                bad = static_cast<long>(i);
+                cause = c;
+            }
+        }
+    }
+    if (bad < 0) return;
+    std::size_t i = static_cast<std::size_t>(bad);
+    std::ostringstream os;
+    os << "Safety limit: fluid particle " << i << " at time " << time_.timeName() << " s: ";
+    if (cause == 1) os << "its position, velocity or pressure is not a number (the solution diverged)";
+    if (cause == 2)
+        os << "it left the tank: position (" << P.x[i] << ' ' << P.y[i] << ") is outside (" << domainMin_.x << ' '
+           << domainMin_.y << ") - (" << domainMax_.x << ' ' << domainMax_.y << ")";
+    if (cause == 3)
+        os << "its speed " << std::sqrt(P.u[i] * P.u[i] + P.v[i] * P.v[i]) << " m/s exceeds maxSpeed "
+           << settings_.maxSpeed << " m/s (system/mpsSolution.MPS.maxSpeed)";
+    os << ".\n  Reduce deltaT (or maxCo), check the collision and pressure settings in system/mpsSolution.";
+    writeState(lastGood_, lastGoodSurface_, lastGoodTime_, lastGoodIndex_, lastGoodDeltaT_);
+    os << "\n  The last good state was written to time " << time_.timeName(lastGoodTime_) << ".";
+    throw FoamError(os.str());
+}
+
+} // namespace mps

@@ -1,0 +1,131 @@
+// Steps 4 of METHOD.md: the pressure Poisson equation, negated so that the
+// matrix is symmetric positive definite:
+//   Σ_j a_ij (p_i - p_j) + κ ρ/Δt² p_i = b_i,   a_ij = 2D/(n0 λ) W_ij,
+// over fluid and wall neighbours (dummies are not unknowns). The matrix keeps
+// one row per fluid and wall particle; a surface particle's row is p_i = 0 and
+// its column is dropped, so the size and storage never change between steps.
+
+#include "MpsSolver.hpp"
+#include "mpsOperators/Operators.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+namespace mps {
+
+void MpsSolver::assemblePressureMatrix(double dt)
+{
+    auto s = profile_.time(Stage::ppeAssembly);
+    const Particles& P = f_.particles;
+    const std::size_t n = P.nUnknowns();
+    const double re = params_.reLaplacian, re2 = re * re;
+    const double coef = 2.0 * dimension / (params_.laplacian.n0 * params_.laplacian.lambda);
+    const double diag0 = settings_.compressibility * phys_.rho / (dt * dt);
+
+    if (source_->needsDivergence())
+        divergence(P.x, P.y, P.u, P.v, f_.neighbours, n, params_.reGradient, params_.gradient.n0, f_.divU);
+    source_->source(f_, dt, phys_.rho, b_);
+
+    if (A_.rows() != static_cast<Eigen::Index>(n)) A_.resize(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    int* outer = A_.outerIndexPtr();
+    // Row lengths: the diagonal plus every non-surface fluid/wall neighbour in range.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        int len = 1;
+        if (!f_.surface[i])
+            for (const int* it = f_.neighbours.begin(i); it != f_.neighbours.end(i); ++it) {
+                std::size_t j = static_cast<std::size_t>(*it);
+                if (j >= n || f_.surface[j]) continue;
+                double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+                if (dx * dx + dy * dy < re2) ++len;
+            }
+        outer[i + 1] = len;
+    }
+    outer[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) outer[i + 1] += outer[i];
+    A_.resizeNonZeros(outer[n]);
+    outer = A_.outerIndexPtr();
+    int* inner = A_.innerIndexPtr();
+    double* val = A_.valuePtr();
+
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+        int k = outer[i];
+        if (f_.surface[i]) {
+            inner[k] = static_cast<int>(i);
+            val[k] = 1.0;
+            rhs_[static_cast<Eigen::Index>(i)] = 0.0;
+            continue;
+        }
+        int diagPos = -1;
+        double diag = diag0;
+        for (const int* it = f_.neighbours.begin(i); it != f_.neighbours.end(i); ++it) {
+            std::size_t j = static_cast<std::size_t>(*it);
+            if (j >= n) continue;  // dummy: not an unknown (rows are sorted, so all later ones too)
+            double dx = P.x[j] - P.x[i], dy = P.y[j] - P.y[i];
+            double r2 = dx * dx + dy * dy;
+            if (r2 >= re2) continue;
+            double a = coef * weight(std::sqrt(r2), re);
+            diag += a;
+            if (f_.surface[j]) continue;
+            if (diagPos < 0 && j > i) diagPos = k++;
+            inner[k] = static_cast<int>(j);
+            val[k] = -a;
+            ++k;
+        }
+        if (diagPos < 0) diagPos = k++;
+        inner[diagPos] = static_cast<int>(i);
+        val[diagPos] = diag;
+        rhs_[static_cast<Eigen::Index>(i)] = b_[i];
+    }
+}
+
+void MpsSolver::solvePressure()
+{
+    Particles& P = f_.particles;
+    const std::size_t n = P.nUnknowns();
+    {
+        auto s = profile_.time(Stage::ppeSolve);
+        for (std::size_t i = 0; i < n; ++i) sol_[static_cast<Eigen::Index>(i)] = f_.surface[i] ? 0.0 : P.p[i];
+        lastSolve_ = solver_->solve(A_, rhs_, sol_);
+        totalIterations_ += lastSolve_.iterations;
+    }
+    std::cout << lastSolve_.solver << ":  Solving for p, Initial residual = " << lastSolve_.initialResidual
+              << ", Final residual = " << lastSolve_.finalResidual << ", No Iterations " << lastSolve_.iterations
+              << '\n';
+    if (!lastSolve_.converged) {
+        std::string msg = "Pressure solver " + lastSolve_.solver + " did not converge at time " + time_.timeName() +
+                          ": final residual " + std::to_string(lastSolve_.finalResidual) + " after " +
+                          std::to_string(lastSolve_.iterations) +
+                          " iterations.\n  Raise solvers.p.maxIter, loosen tolerance, reduce deltaT or maxCo in "
+                          "system/controlDict, or set solvers.p.onFailure warn in system/mpsSolution.";
+        if (settings_.stopOnSolverFailure || !sol_.allFinite()) {
+            writeState(lastGood_, lastGoodSurface_, lastGoodTime_, lastGoodIndex_, lastGoodDeltaT_);
+            throw FoamError(msg + "\n  The last good state was written to time " + time_.timeName(lastGoodTime_) + ".");
+        }
+        std::cout << "--> FOAM Warning: " << msg << '\n';
+    }
+    for (std::size_t i = 0; i < n; ++i) P.p[i] = sol_[static_cast<Eigen::Index>(i)];
+    setDummyPressure();
+}
+
+void MpsSolver::setDummyPressure()
+{
+    // Dummies push wall-adjacent fluid from behind the wall: nearest wall
+    // particle's pressure plus the hydrostatic increment over the gap.
+    Particles& P = f_.particles;
+    const std::size_t d0 = P.nUnknowns();
+    const double rho = phys_.rho;
+    f_.gradientLimit = settings_.dummyPressure ? P.size() : d0;
+    if (!settings_.dummyPressure) return;
+#pragma omp parallel for schedule(static)
+    for (std::size_t k = 0; k < P.nDummy; ++k) {
+        std::size_t i = d0 + k;
+        std::size_t w = static_cast<std::size_t>(dummyWall_[k]);
+        double dp = rho * (phys_.g.x * (P.x[i] - P.x[w]) + phys_.g.y * (P.y[i] - P.y[w]));
+        P.p[i] = std::max(P.p[w], 0.0) + dp;
+    }
+}
+
+} // namespace mps

@@ -1,0 +1,33 @@
+// Tanaka-Masunaga mixed source (METHOD.md eq. 12):
+// -∇²p = -(1-γ) ρ/Δt ∇·u* + γ ρ/Δt² (n* - n0)/n0. γ = 1 is eq. 9 again;
+// small γ smooths the pressure, the density term stops volume drift.
+
+#include "PpeSourceModel.hpp"
+
+namespace mps {
+
+class MixedSource : public PpeSourceModel {
+public:
+    MixedSource(const Dictionary& coeffs, const MpsParameters& params)
+        : n0_(params.numberDensity.n0),
+          gamma_(coeffs.getCheckedOrDefault<double>("gamma", 0.01, [](const double& v) { return v >= 0 && v <= 1; },
+                                                    "gamma must be in [0, 1]"))
+    {
+    }
+    bool needsDivergence() const override { return true; }
+    void source(const MpsFields& f, double dt, double rho, std::vector<double>& b) const override
+    {
+        const double cd = (1 - gamma_) * rho / dt, cn = gamma_ * rho / (dt * dt) / n0_;
+        const std::size_t n = f.particles.nUnknowns();
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < n; ++i) b[i] = -cd * f.divU[i] + cn * (f.n[i] - n0_);
+    }
+    std::string describe() const override { return "mixed (eq. 12), gamma " + std::to_string(gamma_); }
+
+private:
+    double n0_, gamma_;
+};
+
+MPS_ADD_TO_RUN_TIME_SELECTION_TABLE(PpeSourceModel, MixedSource, mixed)
+
+} // namespace mps

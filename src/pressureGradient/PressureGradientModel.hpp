@@ -1,0 +1,27 @@
+#pragma once
+// Pressure gradient, run-time selected by `pressureGradientModel` in
+// system/mpsSchemes. Evaluated for fluid particles from the pressure of every
+// neighbour (dummy particles carry the pressure the solver gave them).
+
+#include "mpsSolver/MpsFields.hpp"
+#include "runTimeSelection/RunTimeSelection.hpp"
+
+namespace mps {
+
+class PressureGradientModel {
+public:
+    using Table = RunTimeSelectionTable<PressureGradientModel, const Dictionary&, const MpsParameters&>;
+    virtual ~PressureGradientModel() = default;
+
+    static std::unique_ptr<PressureGradientModel> New(const Dictionary& schemes, const MpsParameters& params)
+    {
+        return selectModel<PressureGradientModel>(schemes, "pressureGradientModel", "conservative", params);
+    }
+
+    // ∇p for the fluid rows, from the pressure array p (all particles).
+    virtual void gradient(const MpsFields& f, const std::vector<double>& p, std::vector<double>& gx,
+                          std::vector<double>& gy) const = 0;
+    virtual std::string describe() const = 0;
+};
+
+} // namespace mps

@@ -1,0 +1,54 @@
+// The paper's conservative gradient (METHOD.md eq. 4):
+// ∇p_i = D/n0 Σ (p_j + p_i) r_ij/|r_ij|² W_ij. Pair forces are antisymmetric,
+// so momentum is conserved. Negative pressures are clamped to zero when
+// clampNegative is on (common practice: a tension would pull particles together).
+
+#include "PressureGradientModel.hpp"
+#include "mpsOperators/Operators.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mps {
+
+class ConservativeGradient : public PressureGradientModel {
+public:
+    ConservativeGradient(const Dictionary& coeffs, const MpsParameters& params)
+        : n0_(params.gradient.n0), re_(params.reGradient), clamp_(coeffs.getOrDefault<bool>("clampNegative", true))
+    {
+    }
+    void gradient(const MpsFields& f, const std::vector<double>& p, std::vector<double>& gx,
+                  std::vector<double>& gy) const override
+    {
+        const Particles& P = f.particles;
+        const double re2 = re_ * re_, c = dimension / n0_, rmin2 = std::pow(kernelGuardFraction * re_, 2);
+        const double floor = clamp_ ? 0.0 : -1e300;
+#pragma omp parallel for schedule(static)
+        for (std::size_t i = 0; i < P.nFluid; ++i) {
+            double sx = 0, sy = 0, pi = std::max(p[i], floor);
+            for (const int* it = f.neighbours.begin(i); it != f.neighbours.end(i); ++it) {
+                if (static_cast<std::size_t>(*it) >= f.gradientLimit) break;  // rows are sorted by index
+                double dx = P.x[*it] - P.x[i], dy = P.y[*it] - P.y[i];
+                double r2 = dx * dx + dy * dy;
+                if (r2 >= re2 || r2 < rmin2) continue;
+                double k = (std::max(p[*it], floor) + pi) / r2 * weight(std::sqrt(r2), re_);
+                sx += k * dx;
+                sy += k * dy;
+            }
+            gx[i] = c * sx;
+            gy[i] = c * sy;
+        }
+    }
+    std::string describe() const override
+    {
+        return std::string("conservative (eq. 4)") + (clamp_ ? ", negative pressure clamped" : "");
+    }
+
+private:
+    double n0_, re_;
+    bool clamp_;
+};
+
+MPS_ADD_TO_RUN_TIME_SELECTION_TABLE(PressureGradientModel, ConservativeGradient, conservative)
+
+} // namespace mps
