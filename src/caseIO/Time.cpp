@@ -149,7 +149,11 @@ void Time::increment()
 void Time::stopNow(bool write)
 {
     stopRequested_ = true;
-    if (write) stopAt_ = StopAt::writeNow;
+    if (write) {
+        // The step just taken is the last one and is written (OpenFOAM's stopAt(writeNow)).
+        stopAt_ = StopAt::writeNow;
+        writeTime_ = true;
+    }
 }
 
 bool Time::readIfModified()

@@ -9,11 +9,18 @@ namespace mps {
 
 // ---- Entry -----------------------------------------------------------------
 
+std::regex keywordRegex(const std::string& pattern)
+{
+    if (pattern.compare(0, 4, "(?i)") == 0)
+        return std::regex(pattern.substr(4), std::regex::extended | std::regex::icase);
+    return std::regex(pattern, std::regex::extended);
+}
+
 Entry::Entry(Token keyword, bool pattern) : keyword_(std::move(keyword)), pattern_(pattern)
 {
     if (pattern_) {
         try {
-            regex_ = std::regex(keyword_.text, std::regex::extended);
+            regex_ = keywordRegex(keyword_.text);
         } catch (const std::regex_error& err) {
             throw FoamError("Invalid regular-expression keyword \"" + keyword_.text + "\": " + err.what() +
                             "\n  at " + keyword_.where());
@@ -104,8 +111,10 @@ const Dictionary& Dictionary::topDict() const
 
 const Entry* Dictionary::find(const std::string& key) const
 {
+    // Literal keyword first, patterns included (OpenFOAM's hashed lookup), so
+    // "div(phi,U)" finds a quoted "div(phi,U)" that as a regex would not match it.
     for (const auto& e : entries_)
-        if (!e->isPattern() && e->keyword() == key) return e.get();
+        if (e->keyword() == key) return e.get();
     for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
         if ((*it)->isPattern() && (*it)->matches(key)) return it->get();
     return nullptr;

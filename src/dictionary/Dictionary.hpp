@@ -17,6 +17,11 @@ namespace mps {
 
 class Dictionary;
 
+// A keyword pattern as OpenFOAM compiles it: POSIX extended syntax, matched
+// against the whole keyword; a leading "(?i)" makes it case-insensitive.
+// Throws std::regex_error when invalid.
+std::regex keywordRegex(const std::string& pattern);
+
 class Entry {
 public:
     Entry(Token keyword, bool pattern);

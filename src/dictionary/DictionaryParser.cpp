@@ -1,5 +1,6 @@
 #include "DictionaryParser.hpp"
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +26,9 @@ bool hasRegexMeta(const std::string& s)
 
 [[noreturn]] void refuseDirective(const Token& t)
 {
+    if (t.kind == Token::Kind::Verbatim)
+        throw FoamError("Unsupported #{ ... #} code block: code and calculation directives are not supported; "
+                        "write the value out\n  at " + t.where());
     const std::string& d = t.text;
     std::string why;
     if (d == "includeEtc")
@@ -40,8 +44,9 @@ bool hasRegexMeta(const std::string& s)
 
 std::shared_ptr<const SourceFile> DictionaryParser::loadFile(const std::string& path, const std::string& displayName)
 {
+    std::error_code ec;
     std::ifstream in(path, std::ios::binary);
-    if (!in)
+    if (!in || fs::is_directory(path, ec))
         throw FoamError("Cannot open file '" + (displayName.empty() ? path : displayName) +
                         "' (" + path + "): it does not exist or is not readable");
     std::ostringstream ss;
@@ -49,18 +54,44 @@ std::shared_ptr<const SourceFile> DictionaryParser::loadFile(const std::string& 
     auto f = std::make_shared<SourceFile>();
     f->name = displayName.empty() ? path : displayName;
     f->text = ss.str();
+    f->path = path;
     return f;
 }
+
+namespace {
+
+// The file a source was read from: its path, or its name for text that was
+// not read from disk.
+fs::path filePath(const SourceFile& f) { return f.path.empty() ? fs::path(f.name) : fs::path(f.path); }
+
+// The case folder holding a file: the nearest folder above it with a system/
+// folder (so constant/polyMesh/blockMeshDict works too), else the folder above
+// the file's own folder (the usual <case>/system/<file>).
+std::string caseDirOf(const SourceFile& f)
+{
+    std::error_code ec;
+    fs::path dir = fs::absolute(filePath(f), ec).parent_path();
+    fs::path d = dir;
+    for (int up = 0; up < 4 && !d.empty(); ++up, d = d.parent_path()) {
+        if (fs::is_directory(d / "system", ec)) return d.lexically_normal().string();
+        if (d == d.parent_path()) break;
+    }
+    return dir.parent_path().lexically_normal().string();
+}
+
+} // namespace
 
 void DictionaryParser::parseInto(Dictionary& dict, std::shared_ptr<const SourceFile> file, int includeDepth)
 {
     if (!dict.source_) dict.source_ = file;
-    DictionaryParser p(dict, std::move(file), includeDepth);
+    std::string caseDir = caseDirOf(*file);
+    DictionaryParser p(dict, std::move(file), includeDepth, std::move(caseDir));
     p.parseBody(dict, false);
 }
 
-DictionaryParser::DictionaryParser(Dictionary&, std::shared_ptr<const SourceFile> file, int includeDepth)
-    : lex_(file), file_(std::move(file)), includeDepth_(includeDepth)
+DictionaryParser::DictionaryParser(Dictionary&, std::shared_ptr<const SourceFile> file, int includeDepth,
+                                   std::string caseDir)
+    : lex_(file), file_(std::move(file)), includeDepth_(includeDepth), caseDir_(std::move(caseDir))
 {
 }
 
@@ -116,8 +147,8 @@ void DictionaryParser::parseEntry(Dictionary& dict, Token keyword)
         e->entryEnd_ = last + 1;
         // "key $someDict;" makes key a copy of that dictionary.
         if (e->tokens_.size() == 1 && e->tokens_[0].kind == Token::Kind::Variable) {
-            const Entry& src = lookupVariable(dict, e->tokens_[0]);
-            e->dict_ = src.dict().clone(dict.name() + "." + keyword.text, &dict);
+            const Entry* src = dict.findScoped(e->tokens_[0].text);  // resolved by readValueTokens
+            e->dict_ = src->dict().clone(dict.name() + "." + keyword.text, &dict);
             e->tokens_.clear();
         }
     }
@@ -126,60 +157,186 @@ void DictionaryParser::parseEntry(Dictionary& dict, Token keyword)
 
 void DictionaryParser::readValueTokens(Dictionary& scope, TokenList& out, const Token& keyword, std::size_t& lastEnd)
 {
-    int depth = 0;
+    // Open brackets of the value; ';' ends the entry only outside them.
+    std::vector<Open> open;
     for (;;) {
         Token t = lex_.next();
-        if (t.kind == Token::Kind::End)
+        if (t.kind == Token::Kind::End) {
+            if (!open.empty()) {
+                const Token& o = open.back().token;
+                failAt(o, std::string("missing '") + open.back().close + "': the '" + o.punct + "' opened at " +
+                              o.file->name + ":" + std::to_string(o.line) + ":" + std::to_string(o.col) +
+                              " is never closed (in entry '" + keyword.text + "')");
+            }
             failAt(keyword, "missing ';' at the end of entry '" + keyword.text + "'");
+        }
         if (t.kind == Token::Kind::Punct) {
-            if (t.punct == ';' && depth == 0) {
+            if (t.punct == ';' && open.empty()) {
                 lastEnd = t.begin;
                 return;
             }
-            if (t.punct == '(' || t.punct == '{') ++depth;
+            if (t.punct == '(') open.push_back({t, ')'});
+            if (t.punct == '{') open.push_back({t, '}'});
             if (t.punct == ')' || t.punct == '}') {
-                if (depth == 0) failAt(t, "missing ';' after entry '" + keyword.text + "' (line " +
-                                              std::to_string(keyword.line) + ") before " + t.describe());
-                --depth;
+                if (open.empty()) failAt(t, "missing ';' after entry '" + keyword.text + "' (line " +
+                                                std::to_string(keyword.line) + ") before " + t.describe());
+                if (open.back().close != t.punct)
+                    failAt(t, std::string("'") + t.punct + "' does not match '" + open.back().token.punct +
+                                  "' opened at line " + std::to_string(open.back().token.line) + " (in entry '" +
+                                  keyword.text + "')");
+                open.pop_back();
             }
         }
-        if (t.kind == Token::Kind::Directive || t.kind == Token::Kind::Verbatim) refuseDirective(t);
-        if (t.kind == Token::Kind::Variable) {
-            const Entry& src = lookupVariable(scope, t);
-            if (src.isDict()) {
-                if (!out.empty() || !lex_.peek().isPunct(';'))
-                    failAt(t, "variable $" + t.text + " is a dictionary and cannot be used inside a value");
-                out.push_back(t);  // resolved by parseEntry
-                continue;
-            }
-            out.insert(out.end(), src.tokens().begin(), src.tokens().end());
+        if (t.kind == Token::Kind::Directive &&
+            (t.text == "include" || t.text == "sinclude" || t.text == "includeIfPresent")) {
+            includeInValue(scope, out, t);
             continue;
         }
-        out.push_back(std::move(t));
+        bool whole = out.empty() && t.kind == Token::Kind::Variable && lex_.peek().isPunct(';');
+        appendValueToken(scope, out, std::move(t), whole);
     }
 }
 
-const Entry& DictionaryParser::lookupVariable(const Dictionary& scope, const Token& var) const
+namespace {
+
+// The entries of a dictionary as the tokens that would write them, for a
+// dictionary variable used inside a value (OpenFOAM expands it in place).
+void dictTokens(const Dictionary& d, const Token& at, TokenList& out)
 {
-    const Entry* e = scope.findScoped(var.text);
-    if (!e)
-        throw FoamError("Undefined variable $" + var.text + " (looked up from dictionary '" + scope.name() +
-                        "' and its parents; define it before it is used)\n  at " + var.where());
-    return *e;
+    auto punct = [&](char c) {
+        Token p = at;
+        p.kind = Token::Kind::Punct;
+        p.punct = c;
+        p.text = std::string(1, c);
+        return p;
+    };
+    for (const auto& e : d.entries()) {
+        out.push_back(e->keywordToken());
+        if (e->isDict()) {
+            out.push_back(punct('{'));
+            dictTokens(e->dict(), at, out);
+            out.push_back(punct('}'));
+        } else {
+            out.insert(out.end(), e->tokens().begin(), e->tokens().end());
+            out.push_back(punct(';'));
+        }
+    }
+}
+
+} // namespace
+
+void DictionaryParser::appendValueToken(Dictionary& scope, TokenList& out, Token t, bool wholeValue)
+{
+    if (t.kind == Token::Kind::Directive || t.kind == Token::Kind::Verbatim) refuseDirective(t);
+    if (t.kind != Token::Kind::Variable) {
+        out.push_back(std::move(t));
+        return;
+    }
+    Resolved v = resolveVariable(scope, t);
+    if (!v.entry) {
+        out.insert(out.end(), v.tokens.begin(), v.tokens.end());
+    } else if (v.entry->isDict()) {
+        if (wholeValue) {
+            t.text = v.name;
+            out.push_back(std::move(t));  // "key $dict;": parseEntry makes key a copy
+        } else {
+            dictTokens(v.entry->dict(), t, out);
+        }
+    } else {
+        out.insert(out.end(), v.entry->tokens().begin(), v.entry->tokens().end());
+    }
+}
+
+void DictionaryParser::includeInValue(Dictionary& scope, TokenList& out, const Token& tok)
+{
+    auto file = openInclude(scope, tok, tok.text != "include");
+    if (!file) return;
+    Lexer lex(file);
+    for (Token t = lex.next(); t.kind != Token::Kind::End && !t.isPunct(';'); t = lex.next()) {
+        if (t.kind == Token::Kind::Directive && t.text.rfind("include", 0) == 0)
+            failAt(t, "#include inside an #include'd value is not supported");
+        appendValueToken(scope, out, std::move(t), false);
+    }
+}
+
+std::string DictionaryParser::expandName(const Dictionary& scope, const std::string& raw, const Token& at) const
+{
+    // Innermost ${...} first: "_${FOAM_EXECUTABLE}" -> "_simpleFoam".
+    std::string name = raw;
+    for (std::size_t open = name.rfind("${"); open != std::string::npos; open = name.rfind("${")) {
+        std::size_t close = name.find('}', open);
+        if (close == std::string::npos) failAt(at, "unterminated ${ in variable $" + raw);
+        Token inner = at;
+        inner.text = name.substr(open + 2, close - open - 2);
+        Resolved v = resolveVariable(scope, inner);
+        std::string value;
+        if (v.entry && v.entry->isDict())
+            failAt(at, "variable $" + inner.text + " is a dictionary and cannot be part of a name");
+        const TokenList& toks = v.entry ? v.entry->tokens() : v.tokens;
+        for (const auto& k : toks) value += k.text;
+        name.replace(open, close - open + 1, value);
+    }
+    // Then plain $name parts: "${:$LESModel}" -> ":kEqn".
+    for (std::size_t d = name.rfind('$'); d != std::string::npos; d = d == 0 ? std::string::npos : name.rfind('$', d - 1)) {
+        std::size_t e = d + 1;
+        while (e < name.size() && (std::isalnum(static_cast<unsigned char>(name[e])) || name[e] == '_')) ++e;
+        if (e == d + 1) failAt(at, "'$' in variable $" + raw + " must be followed by a name");
+        Token inner = at;
+        inner.text = name.substr(d + 1, e - d - 1);
+        Resolved v = resolveVariable(scope, inner);
+        if (v.entry && v.entry->isDict())
+            failAt(at, "variable $" + inner.text + " is a dictionary and cannot be part of a name");
+        std::string value;
+        for (const auto& k : v.entry ? v.entry->tokens() : v.tokens) value += k.text;
+        name.replace(d, e - d, value);
+    }
+    return name;
+}
+
+DictionaryParser::Resolved DictionaryParser::resolveVariable(const Dictionary& scope, const Token& var) const
+{
+    Resolved r;
+    r.name = var.text.find('$') != std::string::npos ? expandName(scope, var.text, var) : var.text;
+    r.entry = scope.findScoped(r.name);
+    if (r.entry) return r;
+    // OpenFOAM falls back to the environment for names that are not entries.
+    if (const char* env = std::getenv(r.name.c_str()); env && *env) {
+        auto f = std::make_shared<SourceFile>();
+        f->name = "$" + r.name + " (environment)";
+        f->text = env;
+        Lexer lex(f);
+        for (Token t = lex.next(); t.kind != Token::Kind::End; t = lex.next()) r.tokens.push_back(std::move(t));
+        return r;
+    }
+    throw FoamError("Undefined variable $" + r.name + " (looked up from dictionary '" + scope.name() +
+                    "' and its parents, and in the environment; define it before it is used)\n  at " + var.where());
 }
 
 void DictionaryParser::mergeVariable(Dictionary& dict, const Token& var)
 {
-    const Entry& src = lookupVariable(dict, var);
-    if (!src.isDict())
+    Resolved v = resolveVariable(dict, var);
+    if (!v.entry || !v.entry->isDict())
         failAt(var, "$" + var.text + " stands alone as an entry, so it must name a dictionary to merge");
-    for (const auto& sub : src.dict().entries()) dict.add(sub->clone(&dict));
+    for (const auto& sub : v.entry->dict().entries()) dict.add(sub->clone(&dict));
 }
 
-std::string DictionaryParser::expandPath(const std::string& raw, const Token& at) const
+std::string DictionaryParser::expandPath(const Dictionary& scope, const std::string& raw, const Token& at) const
 {
     std::string out;
-    for (std::size_t i = 0; i < raw.size(); ++i) {
+    std::size_t i = 0;
+    // OpenFOAM's leading tags: <case>, <constant>, <system>.
+    for (const char* tag : {"<case>", "<constant>", "<system>"}) {
+        std::string t = tag;
+        if (raw.compare(0, t.size(), t) == 0) {
+            out = caseDir_;
+            if (t != "<case>") out += "/" + t.substr(1, t.size() - 2);
+            i = t.size();
+            break;
+        }
+    }
+    if (raw.compare(0, 5, "<etc>") == 0)
+        failAt(at, "<etc> in a file name refers to OpenFOAM's etc/ tree, which mpsFoam does not have");
+    for (; i < raw.size(); ++i) {
         if (raw[i] != '$') {
             out += raw[i];
             continue;
@@ -188,40 +345,64 @@ std::string DictionaryParser::expandPath(const std::string& raw, const Token& at
         bool braces = j < raw.size() && raw[j] == '{';
         if (braces) ++j;
         std::size_t k = j;
-        while (k < raw.size() && (std::isalnum(static_cast<unsigned char>(raw[k])) || raw[k] == '_')) ++k;
+        if (braces) {
+            k = raw.find('}', j);
+            if (k == std::string::npos) failAt(at, "unterminated ${ in path");
+        } else {
+            while (k < raw.size() && (std::isalnum(static_cast<unsigned char>(raw[k])) || raw[k] == '_' ||
+                                      raw[k] == '.' || raw[k] == ':'))
+                ++k;
+            while (k > j && raw[k - 1] == '.') --k;  // "$dir./file" -> "$dir" then "./file"
+        }
         std::string name = raw.substr(j, k - j);
-        if (braces && (k >= raw.size() || raw[k] != '}')) failAt(at, "unterminated ${ in path");
         i = braces ? k : k - 1;
-        const char* env = std::getenv(name.c_str());
-        if (env) {
+        if (name.empty()) {
+            out += '$';
+            continue;
+        }
+        if (const char* env = std::getenv(name.c_str())) {
             out += env;
         } else if (name == "FOAM_CASE" || name == "FOAM_CASENAME") {
-            // The case is the folder above system/ or constant/ holding the file.
-            fs::path p = fs::absolute(file_->name).parent_path().parent_path();
+            fs::path p = caseDir_;
             out += name == "FOAM_CASE" ? p.string() : p.filename().string();
+        } else if (const Entry* e = scope.findScoped(name); e && !e->isDict()) {
+            // As in OpenFOAM, file names may use the dictionary's own variables.
+            for (const auto& t : e->tokens()) out += t.text;
         } else {
-            failAt(at, "environment variable $" + name + " in the path is not set");
+            failAt(at, "$" + name + " in the file name is neither an entry nor a set environment variable");
         }
     }
     return out;
 }
 
-void DictionaryParser::include(Dictionary& dict, const Token& tok, bool optional)
+std::shared_ptr<const SourceFile> DictionaryParser::openInclude(const Dictionary& scope, const Token& tok, bool optional)
 {
     Token name = lex_.next();
     if (name.kind != Token::Kind::String && name.kind != Token::Kind::Word)
         failAt(name, "#" + tok.text + " must be followed by a file name in double quotes");
-    fs::path p = expandPath(name.text, name);
-    if (p.is_relative()) p = fs::path(file_->name).parent_path() / p;
-    if (!fs::exists(p)) {
-        if (optional) return;
-        throw FoamError("Cannot open included file '" + p.string() + "' (use #sinclude for an optional file)\n  at " +
-                        name.where());
+    fs::path p = expandPath(scope, name.text, name);
+    // Relative to the including file; errors name it relative to that file's name.
+    fs::path shown = p;
+    if (p.is_relative()) {
+        shown = (fs::path(file_->name).parent_path() / p).lexically_normal();
+        p = filePath(*file_).parent_path() / p;
+    }
+    std::error_code ec;
+    if (!fs::is_regular_file(p, ec)) {
+        if (optional) return nullptr;
+        throw FoamError("Cannot open included file '" + p.lexically_normal().string() +
+                        "' (use #sinclude for an optional file)\n  at " + name.where());
     }
     if (includeDepth_ >= maxIncludeDepth)
         failAt(tok, "#include nested more than " + std::to_string(maxIncludeDepth) + " deep (recursive include?)");
-    auto file = loadFile(p.string(), p.string());
-    DictionaryParser sub(dict, file, includeDepth_ + 1);
+    return loadFile(p.string(), shown.string());
+}
+
+void DictionaryParser::include(Dictionary& dict, const Token& tok, bool optional)
+{
+    auto file = openInclude(dict, tok, optional);
+    if (!file) return;
+    DictionaryParser sub(dict, file, includeDepth_ + 1, caseDir_);
     sub.parseBody(dict, false);
 }
 
@@ -247,7 +428,12 @@ void DictionaryParser::directive(Dictionary& dict, const Token& tok)
         }
         for (const Token& n : names) {
             if (n.kind == Token::Kind::String && hasRegexMeta(n.text)) {
-                std::regex re(n.text, std::regex::extended);
+                std::regex re;
+                try {
+                    re = keywordRegex(n.text);
+                } catch (const std::regex_error& err) {
+                    failAt(n, "invalid regular expression in #remove: " + std::string(err.what()));
+                }
                 for (const auto& k : dict.keys())
                     if (std::regex_match(k, re)) dict.remove(k);
             } else {

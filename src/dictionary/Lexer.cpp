@@ -72,7 +72,7 @@ std::string joinTokens(const TokenList& tokens, std::size_t first)
     bool prevOpen = true;
     for (std::size_t i = first; i < tokens.size(); ++i) {
         const Token& t = tokens[i];
-        bool close = t.isPunct(')');
+        bool close = t.isPunct(')') || t.isPunct(';');
         if (!prevOpen && !close) out += ' ';
         out += t.str();
         prevOpen = t.isPunct('(');
@@ -259,12 +259,16 @@ Token Lexer::readVariable(std::size_t begin)
     advance();
     std::string name;
     if (pos_ < s_.size() && s_[pos_] == '{') {
+        // ${a.b}, and nested names such as ${_${FOAM_EXECUTABLE}}.
         advance();
-        while (pos_ < s_.size() && s_[pos_] != '}') {
+        int depth = 1;
+        while (pos_ < s_.size() && s_[pos_] != '\n' && s_[pos_] != ';') {
+            if (s_[pos_] == '{') ++depth;
+            if (s_[pos_] == '}' && --depth == 0) break;
             name += s_[pos_];
             advance();
         }
-        if (pos_ >= s_.size()) fail("unterminated ${...}", tokLine_, tokCol_);
+        if (pos_ >= s_.size() || s_[pos_] != '}') fail("unterminated ${...}", tokLine_, tokCol_);
         advance();
     } else {
         while (pos_ < s_.size() && isWordChar(s_[pos_]) && s_[pos_] != '(' && s_[pos_] != ')') {

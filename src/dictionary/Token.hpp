@@ -10,8 +10,10 @@ namespace mps {
 // The text of one input file, kept alive by every token read from it so that
 // errors found long after parsing can still quote the offending line.
 struct SourceFile {
-    std::string name;
+    std::string name;   // as errors call it, e.g. "system/controlDict"
     std::string text;
+    std::string path;   // where it was read from ("" for text not read from a file);
+                        // #include paths are relative to this
 };
 
 struct Token {

@@ -3,6 +3,11 @@
 // included, so fluid at a wall is not taken for surface). Applied only in the
 // band lowerBound n0 < n* < upperBound n0: below it is surface outright, above
 // it interior outright.
+//
+// Remedy (METHOD.md, "Needed in practice"): where the surface meets a wall, the
+// dry wall particles above the waterline fill in F (|F| ≈ 0.1-0.3) and the
+// surface particle there is missed. With `dryWalls exclude` (default) a wall
+// particle counts in F only when wet: its own n* reaches upperBound n0.
 
 #include "FreeSurfaceModel.hpp"
 #include "mpsOperators/Operators.hpp"
@@ -21,7 +26,8 @@ public:
                                                     "lowerBound must be in (0, 1)")),
           upper_(coeffs.getCheckedOrDefault<double>("upperBound", 0.97,
                                                     [](const double& v) { return v > 0 && v <= 1; },
-                                                    "upperBound must be in (0, 1]"))
+                                                    "upperBound must be in (0, 1]")),
+          excludeDry_(coeffs.getWordOf("dryWalls", {"exclude", "include"}, "exclude") == "exclude")
     {
         if (lower_ >= upper_) coeffs.failValue("lowerBound", "lowerBound must be below upperBound");
     }
@@ -36,7 +42,9 @@ public:
         for (std::size_t i = 0; i < n; ++i) {
             double fx = 0, fy = 0;
             for (const int* it = f.neighbours.begin(i); it != f.neighbours.end(i); ++it) {
-                double dx = P.x[i] - P.x[*it], dy = P.y[i] - P.y[*it];
+                std::size_t j = static_cast<std::size_t>(*it);
+                if (excludeDry_ && P.type[j] == wall && f.n[j] < upper_ * n0_) continue;
+                double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
                 double r2 = dx * dx + dy * dy;
                 if (r2 >= re2 || r2 <= 0) continue;
                 double r = std::sqrt(r2);
@@ -53,11 +61,12 @@ public:
     std::string describe() const override
     {
         return "surfaceVector (eq. 15-16), alpha " + std::to_string(alpha_) + ", bounds " + std::to_string(lower_) +
-               " " + std::to_string(upper_);
+               " " + std::to_string(upper_) + (excludeDry_ ? ", dry walls excluded from F" : "");
     }
 
 private:
     double n0_, re_, alpha_, lower_, upper_;
+    bool excludeDry_;
 };
 
 MPS_ADD_TO_RUN_TIME_SELECTION_TABLE(FreeSurfaceModel, SurfaceVectorSurface, surfaceVector)

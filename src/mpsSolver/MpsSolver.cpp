@@ -20,6 +20,11 @@ MpsSolver::MpsSolver(Time& time) : time_(time)
     motion_ = MotionModel::New(time_.caseDir());
     readStartTime();
     associateDummies();
+    // Neighbours, n* and flags of the start state, for function objects and output.
+    searchNeighbours();
+    computeNumberDensity();
+    detectFreeSurface();
+    setDummyPressure();
 }
 
 void MpsSolver::readProperties()

@@ -144,6 +144,13 @@ void MpsSolver::writeState(const Particles& P, const std::vector<char>& surface,
         std::vector<int> fs(P.size(), 0);
         for (std::size_t i = 0; i < surface.size() && i < fs.size(); ++i) fs[i] = surface[i];
         writeLabelField(dir + "/freeSurface", header("labelField", "freeSurface"), fs);
+        // Diagnostics of the last step (not read back): n*/n0 and |F|.
+        std::vector<double> d(P.size(), 0.0);
+        for (std::size_t i = 0; i < f_.n.size() && i < d.size(); ++i) d[i] = f_.n[i] / params_.numberDensity.n0;
+        writeScalarField(dir + "/nByN0", header("scalarField", "nByN0"), d, prec);
+        std::fill(d.begin(), d.end(), 0.0);
+        for (std::size_t i = 0; i < f_.surfaceVector.size() && i < d.size(); ++i) d[i] = f_.surfaceVector[i];
+        writeScalarField(dir + "/surfaceVector", header("scalarField", "surfaceVector"), d, prec);
         fs::create_directories(dir + "/uniform");
         std::ofstream os(dir + "/uniform/time");
         os << foamFileHeader({"dictionary", "time", name + "/uniform", WriteFormat::ascii}) << std::setprecision(17)

@@ -92,6 +92,7 @@ TEST(DictionaryErrors, MissingFile)
     TempDir dir;
     EXPECT_FOAM_ERROR(Dictionary::readFile(dir / "system/controlDict", "system/controlDict"),
                       "Cannot open file 'system/controlDict'", "does not exist");
+    EXPECT_FOAM_ERROR(Dictionary::readFile(dir.str(), "aFolder"), "Cannot open file 'aFolder'");
 }
 
 // ---- missing keywords --------------------------------------------------------

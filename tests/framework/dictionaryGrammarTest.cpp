@@ -171,20 +171,24 @@ TEST(DictionaryGrammar, WordsWithParentheses)
     default         none;
     div(phi,U)      Gauss linearUpwind grad(U);
     div((nuEff*dev2(T(grad(U))))) Gauss linear;
-    div(phi,k)Gauss upwind;
+    div(phi,k)	Gauss upwind;
+    div(phi,R)Gauss upwind;
 }
 laplacianSchemes { laplacian(nuEff,U) Gauss linear corrected; }
 fields (p U);
 )");
     const Dictionary& div = d.subDict("divSchemes");
     EXPECT_EQ(div.keys(), (std::vector<std::string>{"default", "div(phi,U)", "div((nuEff*dev2(T(grad(U)))))",
-                                                    "div(phi,k)"}));
+                                                    "div(phi,k)",
+                                                    "div(phi,R)Gauss"}));
     const TokenList& t = div.entry("div(phi,U)").tokens();
     ASSERT_EQ(t.size(), 3u);
     EXPECT_EQ(t[0].text, "Gauss");
     EXPECT_EQ(t[2].text, "grad(U)");
     EXPECT_EQ(t[2].kind, Token::Kind::Word);
     EXPECT_EQ(joinTokens(div.entry("div(phi,k)").tokens()), "Gauss upwind");
+    // As in OpenFOAM, a word does not end where its parentheses close.
+    EXPECT_EQ(joinTokens(div.entry("div(phi,R)Gauss").tokens()), "upwind");
     EXPECT_EQ(joinTokens(d.subDict("laplacianSchemes").entry("laplacian(nuEff,U)").tokens()),
               "Gauss linear corrected");
     // A list starting with '(' is not a word.
@@ -298,6 +302,18 @@ solvers
     EXPECT_FALSE(s.entry("p").isPattern());
 }
 
+TEST(DictionaryGrammar, CaseInsensitivePatterns)
+{
+    // OpenFOAM's "(?i)" prefix, used by snappyHexMesh and boundary tutorials.
+    Dictionary d = parse("patches { \"(?i).*walls\" { type wall; } \"inlet.*\" { type patch; } }");
+    const Dictionary& p = d.subDict("patches");
+    EXPECT_TRUE(p.found("sideWalls"));
+    EXPECT_TRUE(p.found("SIDEWALLS"));
+    EXPECT_TRUE(p.found("inletA"));
+    EXPECT_FALSE(p.found("InletA"));  // case-sensitive without the prefix
+    EXPECT_FALSE(p.found("wallsX"));
+}
+
 TEST(DictionaryGrammar, QuotedKeywordAlsoMatchesItsOwnText)
 {
     // OpenFOAM looks a keyword up literally first, so a quoted keyword that is
@@ -367,6 +383,40 @@ TEST(DictionaryGrammar, IncludeWithFoamCase)
     Dictionary d = Dictionary::readFile(dir / "myCase/system/controlDict");
     EXPECT_EQ(d.get<int>("fromExtra"), 5);
     EXPECT_EQ(d.get<int>("fromExtra2"), 6);
+}
+
+TEST(DictionaryGrammar, IncludePathTagsAndVariables)
+{
+    TempDir dir;
+    ::unsetenv("FOAM_CASE");
+    writeFile(dir / "c/constant/fromConstant", "k 1;\n");
+    writeFile(dir / "c/system/fromSystem", "l 2;\n");
+    writeFile(dir / "c/top", "m 3;\n");
+    writeFile(dir / "c/system/name5", "n 5;\n");
+    writeFile(dir / "c/constant/polyMesh/blockMeshDict",
+              "#include \"<constant>/fromConstant\"\n#include \"<system>/fromSystem\"\n"
+              "#include \"<case>/top\"\nfile name5;\n#include \"$FOAM_CASE/system/$file\"\n");
+    // The case is found from a file deeper than <case>/system.
+    Dictionary d = Dictionary::readFile(dir / "c/constant/polyMesh/blockMeshDict");
+    EXPECT_EQ(d.get<int>("k"), 1);
+    EXPECT_EQ(d.get<int>("l"), 2);
+    EXPECT_EQ(d.get<int>("m"), 3);
+    EXPECT_EQ(d.get<int>("n"), 5);
+    writeFile(dir / "c/system/etc", "#include \"<etc>/caseDicts/x\"\n");
+    EXPECT_FOAM_ERROR(Dictionary::readFile(dir / "c/system/etc"), "<etc>");
+    writeFile(dir / "c/system/unset", "#include \"$MPS_NOT_SET_ANYWHERE/x\"\n");
+    EXPECT_FOAM_ERROR(Dictionary::readFile(dir / "c/system/unset"), "$MPS_NOT_SET_ANYWHERE",
+                      "neither an entry nor a set environment variable");
+}
+
+TEST(DictionaryGrammar, IncludeInsideAValue)
+{
+    TempDir dir;
+    writeFile(dir / "labels", "// face labels\n3(1 2 $n)\n");
+    writeFile(dir / "main", "n 7;\nsrc { value #include \"labels\"; }\nopt #sinclude \"absent\";\n");
+    Dictionary d = Dictionary::readFile(dir / "main");
+    EXPECT_EQ(d.subDict("src").get<std::vector<int>>("value"), (std::vector<int>{1, 2, 7}));
+    EXPECT_TRUE(d.entry("opt").tokens().empty());
 }
 
 TEST(DictionaryGrammar, IncludeOfMissingFileIsAnErrorButSincludeIsNot)
@@ -501,8 +551,58 @@ TEST(DictionaryGrammar, VariableMustBeDefinedBeforeUse)
     EXPECT_FOAM_ERROR(parse("d { v 1; }\nw $d.missing;\n", "m"), "Undefined variable $d.missing", "m:2:3");
     // Standing alone, a variable must name a dictionary.
     EXPECT_FOAM_ERROR(parse("a 1;\ns { $a; }\n", "s"), "must name a dictionary", "s:2:5");
-    // A dictionary cannot be spliced into a value.
-    EXPECT_FOAM_ERROR(parse("d { v 1; }\nw (1 $d);\n", "w"), "is a dictionary", "w:2:6");
+    // Nested names resolve the inner variable first; an undefined inner one is named.
+    EXPECT_FOAM_ERROR(parse("${_${noSuchVariable}};\n", "n"), "Undefined variable $noSuchVariable", "n:1:1");
+}
+
+TEST(DictionaryGrammar, DictionaryVariableInsideAValueExpandsToItsEntries)
+{
+    // OpenFOAM splices the entries of a dictionary used inside a value, e.g.
+    // obstacle lists of PDRFoam: ( cyl { point (..); $zpipe; } ).
+    Dictionary d = parse(R"(
+zpipe   { direction z; length 2.5; sub { a 1; } }
+obstacles
+(
+    cyl { point (1 0 0); $zpipe; }
+    cyl { point (2 0 0); $zpipe; }
+);
+)");
+    EXPECT_EQ(joinTokens(d.entry("obstacles").tokens()),
+              "(cyl { point (1 0 0); direction z; length 2.5; sub { a 1; }; } "
+              "cyl { point (2 0 0); direction z; length 2.5; sub { a 1; }; })");  // the ";" after $zpipe stays
+    // The written form reads back as the same value.
+    Dictionary again = parse(d.str());
+    EXPECT_EQ(joinTokens(again.entry("obstacles").tokens()), joinTokens(d.entry("obstacles").tokens()));
+}
+
+TEST(DictionaryGrammar, NestedVariableNames)
+{
+    Dictionary d = parse(R"(
+solver  simple;
+_simple { endTime 500; }
+_pimple { endTime 1; }
+${_${solver}};
+which   ${_${solver}.endTime};
+kEqn    { delta cubeRootVol; }
+LES
+{
+    LESModel kEqn;
+    ${:$LESModel}
+}
+)");
+    EXPECT_EQ(d.get<int>("endTime"), 500);
+    EXPECT_EQ(d.get<int>("which"), 500);
+    EXPECT_EQ(d.subDict("LES").get<std::string>("delta"), "cubeRootVol");
+}
+
+TEST(DictionaryGrammar, EnvironmentVariablesAreTheFallback)
+{
+    ::setenv("MPS_TEST_ENV_VALUE", "(1 2 3)", 1);
+    Dictionary d = parse("a $MPS_TEST_ENV_VALUE;\nMPS_TEST_ENV_VALUE 7;\nb $MPS_TEST_ENV_VALUE;\n");
+    EXPECT_EQ(d.get<std::vector<int>>("a"), (std::vector<int>{1, 2, 3}));
+    EXPECT_EQ(d.get<int>("b"), 7);  // an entry of that name wins
+    ::unsetenv("MPS_TEST_ENV_VALUE");
+    EXPECT_FOAM_ERROR(parse("a $MPS_TEST_ENV_VALUE;\n", "e"), "Undefined variable $MPS_TEST_ENV_VALUE");
 }
 
 // ---- programmatic edits and writing ----------------------------------------

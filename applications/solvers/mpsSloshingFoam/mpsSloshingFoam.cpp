@@ -4,6 +4,7 @@
 #include "caseIO/ArgList.hpp"
 #include "caseIO/StopSignal.hpp"
 #include "caseIO/Time.hpp"
+#include "functionObjects/FunctionObject.hpp"
 #include "mpsSolver/MpsSolver.hpp"
 
 #include <chrono>
@@ -34,6 +35,8 @@ int run(int argc, char** argv)
     std::cout << "Create particles\n\n";
     MpsSolver solver(runTime);
     solver.printSetup(std::cout);
+    auto functions = FunctionObject::New(runTime.controlDict(), solver, runTime);
+    for (auto& fo : functions) fo->execute();
     installStopSignalHandlers();
 
     std::cout << "Starting time loop\n\n";
@@ -44,6 +47,7 @@ int run(int argc, char** argv)
         std::cout << "deltaT = " << runTime.deltaT() << "  Courant Number max = "
                   << solver.maxSpeed() * runTime.deltaT() / solver.parameters().l0 << '\n';
         solver.step();
+        for (auto& fo : functions) fo->execute();
         bool signalled = stopSignalReceived() != 0;
         if (runTime.writeTime() || signalled) solver.write();
         double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

@@ -1,0 +1,71 @@
+#include "FunctionObject.hpp"
+#include "caseIO/Time.hpp"
+#include "caseIO/TimeFolders.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace mps {
+
+FunctionObject::FunctionObject(const std::string& name, const Time& time) : name_(name), time_(time) {}
+
+std::vector<std::unique_ptr<FunctionObject>> FunctionObject::New(const Dictionary& controlDict, const MpsSolver& solver,
+                                                                 const Time& time)
+{
+    std::vector<std::unique_ptr<FunctionObject>> out;
+    const Entry* fe = controlDict.find("functions");
+    if (!fe) return out;
+    if (!fe->isDict()) throw FoamError("'functions' in system/controlDict must be a dictionary\n  at " + fe->where());
+    for (const auto& e : fe->dict().entries()) {
+        if (!e->isDict()) continue;  // OpenFOAM allows plain entries (e.g. libs) here
+        const Dictionary& d = e->dict();
+        std::string type = d.get<std::string>("type");
+        if (!d.getOrDefault<bool>("enabled", true)) continue;
+        out.push_back(Table::New("functionObject", type, d.entry("type").where(), e->keyword(), d, solver, time));
+    }
+    return out;
+}
+
+bool FunctionObject::openOutput(std::ofstream& os, const std::string& file)
+{
+    fs::path base = fs::path(time_.caseDir()) / "postProcessing" / name_;
+    const double t0 = time_.startTime();
+    // Continue the file of the run being restarted, if there is one.
+    fs::path existing;
+    double best = -1e300;
+    std::error_code ec;
+    for (const auto& de : fs::directory_iterator(base, ec)) {
+        std::string n = de.path().filename().string();
+        char* end = nullptr;
+        double v = std::strtod(n.c_str(), &end);
+        if (end && *end == '\0' && v <= t0 + 1e-12 && v > best && fs::exists(de.path() / file)) {
+            best = v;
+            existing = de.path() / file;
+        }
+    }
+    if (!existing.empty()) {
+        std::ifstream in(existing);
+        std::ostringstream kept;
+        for (std::string line; std::getline(in, line);) {
+            if (!line.empty() && line[0] != '#') {
+                double t = std::strtod(line.c_str(), nullptr);
+                if (t >= t0 - 1e-12) break;
+            }
+            kept << line << '\n';
+        }
+        in.close();
+        writeFileAtomically(existing.string(), kept.str());
+        os.open(existing, std::ios::app);
+        return false;
+    }
+    fs::path dir = base / time_.timeName(t0);
+    fs::create_directories(dir);
+    os.open(dir / file);
+    if (!os) throw FoamError("Cannot write " + (dir / file).string());
+    return true;
+}
+
+} // namespace mps

@@ -1,0 +1,131 @@
+// Free-surface detectors on layouts whose surface is known.
+
+#include "TestCase.hpp"
+#include "freeSurface/FreeSurfaceModel.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace mps;
+
+namespace {
+
+constexpr double l0 = 0.01, width = 0.3, depth = 0.2, height = 0.3;
+
+std::unique_ptr<FreeSurfaceModel> model(const std::string& name, const MpsParameters& p)
+{
+    Dictionary d = Dictionary::readString("freeSurfaceModel " + name + ";", "system/mpsSchemes");
+    return FreeSurfaceModel::New(d, p);
+}
+
+const std::vector<std::string> models{"numberDensity", "neighbourCount", "surfaceVector"};
+
+} // namespace
+
+class EveryModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryModel, RestingBlockFlagsTopLayerOnly)
+{
+    MpsParameters p = mpsTest::parameters(l0);
+    MpsFields f;
+    f.particles = mpsTest::restingBlock(l0, width, depth, height);
+    mpsTest::prepare(f, p);
+    model(GetParam(), p)->detect(f);
+    const Particles& P = f.particles;
+    double top = 0;
+    for (std::size_t i = 0; i < P.nFluid; ++i) top = std::max(top, P.y[i]);
+    int topFlagged = 0, topCount = 0, interiorFlagged = 0;
+    for (std::size_t i = 0; i < P.nFluid; ++i) {
+        bool isTop = P.y[i] > top - 0.5 * l0;
+        topCount += isTop;
+        topFlagged += isTop && f.surface[i];
+        interiorFlagged += !isTop && f.surface[i];
+    }
+    EXPECT_EQ(topCount, 29);
+    EXPECT_EQ(topFlagged, topCount) << GetParam() << " missed top-layer particles";
+    EXPECT_EQ(interiorFlagged, 0) << GetParam() << " flagged interior particles";
+}
+
+TEST_P(EveryModel, SplashedParticlesAreFlagged)
+{
+    MpsParameters p = mpsTest::parameters(l0);
+    MpsFields f;
+    Particles block = mpsTest::restingBlock(l0, width, depth, height);
+    // Insert a lone droplet and a thin sheet above the water, as fluid.
+    Particles& P = f.particles;
+    auto add = [&](double x, double y) {
+        P.x.push_back(x); P.y.push_back(y); P.u.push_back(0); P.v.push_back(0); P.p.push_back(0); P.type.push_back(fluid);
+    };
+    for (std::size_t i = 0; i < block.nFluid; ++i) add(block.x[i], block.y[i]);
+    std::size_t droplet = P.size();
+    add(0.15, 0.27);
+    std::size_t sheet0 = P.size();
+    for (int k = 0; k < 10; ++k) add(0.05 + k * l0, 0.25);
+    std::size_t sheet1 = P.size();
+    for (std::size_t i = block.nFluid; i < block.size(); ++i) {
+        P.x.push_back(block.x[i]); P.y.push_back(block.y[i]); P.u.push_back(0); P.v.push_back(0);
+        P.p.push_back(0); P.type.push_back(block.type[i]);
+    }
+    P.countTypes();
+    mpsTest::prepare(f, p);
+    model(GetParam(), p)->detect(f);
+    EXPECT_TRUE(f.surface[droplet]) << "lone particle";
+    for (std::size_t i = sheet0; i < sheet1; ++i) EXPECT_TRUE(f.surface[i]) << "thin sheet particle " << i - sheet0;
+}
+
+INSTANTIATE_TEST_SUITE_P(FreeSurface, EveryModel, ::testing::ValuesIn(models));
+
+TEST(SurfaceVector, NoFluidNextToWallOrBottomIsSurface)
+{
+    MpsParameters p = mpsTest::parameters(l0);
+    MpsFields f;
+    f.particles = mpsTest::restingBlock(l0, width, depth, height);
+    mpsTest::prepare(f, p);
+    model("surfaceVector", p)->detect(f);
+    const Particles& P = f.particles;
+    for (std::size_t i = 0; i < P.nFluid; ++i) {
+        bool nearWall = P.x[i] < 1.5 * l0 || P.x[i] > width - 1.5 * l0 || P.y[i] < 1.5 * l0;
+        bool top = P.y[i] > depth - 0.5 * l0;
+        if (nearWall && !top) EXPECT_FALSE(f.surface[i]) << "particle at (" << P.x[i] << ", " << P.y[i] << ")";
+    }
+}
+
+TEST(SurfaceVector, FlatSurfaceHasTheLatticeMagnitude)
+{
+    // METHOD.md: |F| = 0.561 for a flat lattice surface (against alpha = 0.5).
+    MpsParameters p = mpsTest::parameters(l0);
+    MpsFields f;
+    f.particles = mpsTest::restingBlock(l0, width, depth, height);
+    mpsTest::prepare(f, p);
+    model("surfaceVector", p)->detect(f);
+    const Particles& P = f.particles;
+    for (std::size_t i = 0; i < P.nFluid; ++i)
+        if (P.y[i] > depth - 0.5 * l0 && P.x[i] > 0.1 && P.x[i] < 0.2) EXPECT_NEAR(f.surfaceVector[i], 0.561, 0.002);
+}
+
+TEST(SurfaceVector, FlagsFewerInteriorParticlesThanNumberDensityOnADisorderedBlock)
+{
+    // The paper's point: on a disordered layout n* fluctuates below 0.97 n0
+    // inside the fluid, so eq. 13 flags interior particles; eq. 16 does not.
+    MpsParameters p = mpsTest::parameters(l0);
+    std::mt19937 gen(3);
+    std::uniform_real_distribution<double> d(-0.08 * l0, 0.08 * l0);
+    auto interiorFlags = [&](const std::string& name) {
+        MpsFields f;
+        f.particles = mpsTest::restingBlock(l0, width, depth, height);
+        gen.seed(3);
+        for (std::size_t i = 0; i < f.particles.nFluid; ++i) {
+            f.particles.x[i] += d(gen);
+            f.particles.y[i] += d(gen);
+        }
+        mpsTest::prepare(f, p);
+        model(name, p)->detect(f);
+        int c = 0;
+        for (std::size_t i = 0; i < f.particles.nFluid; ++i)
+            c += f.surface[i] && f.particles.y[i] < depth - 3 * l0;
+        return c;
+    };
+    int nd = interiorFlags("numberDensity"), sv = interiorFlags("surfaceVector");
+    std::cout << "interior particles flagged: numberDensity " << nd << ", surfaceVector " << sv << '\n';
+    EXPECT_GT(nd, 10);
+    EXPECT_EQ(sv, 0);
+}
