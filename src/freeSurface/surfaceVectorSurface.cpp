@@ -7,7 +7,7 @@
 // Remedy (METHOD.md, "Needed in practice"): where the surface meets a wall, the
 // dry wall particles above the waterline fill in F (|F| ≈ 0.1-0.3) and the
 // surface particle there is missed. With `dryWalls exclude` (default) a wall
-// particle counts in F only when wet: its own n* reaches upperBound n0.
+// particle counts in F only when wet: its own n* reaches wetBound n0 (0.97).
 
 #include "FreeSurfaceModel.hpp"
 #include "mpsOperators/Operators.hpp"
@@ -25,8 +25,10 @@ public:
           lower_(coeffs.getCheckedOrDefault<double>("lowerBound", 0.8, [](const double& v) { return v > 0 && v < 1; },
                                                     "lowerBound must be in (0, 1)")),
           upper_(coeffs.getCheckedOrDefault<double>("upperBound", 0.97,
-                                                    [](const double& v) { return v > 0 && v <= 1; },
-                                                    "upperBound must be in (0, 1]")),
+                                                    [](const double& v) { return v > 0 && v <= 2; },
+                                                    "upperBound must be in (0, 2]")),
+          wet_(coeffs.getCheckedOrDefault<double>("wetBound", 0.97, [](const double& v) { return v > 0 && v <= 1; },
+                                                  "wetBound must be in (0, 1]")),
           excludeDry_(coeffs.getWordOf("dryWalls", {"exclude", "include"}, "exclude") == "exclude")
     {
         if (lower_ >= upper_) coeffs.failValue("lowerBound", "lowerBound must be below upperBound");
@@ -43,7 +45,7 @@ public:
             double fx = 0, fy = 0;
             for (const int* it = f.neighbours.begin(i); it != f.neighbours.end(i); ++it) {
                 std::size_t j = static_cast<std::size_t>(*it);
-                if (excludeDry_ && P.type[j] == wall && f.n[j] < upper_ * n0_) continue;
+                if (excludeDry_ && P.type[j] == wall && f.n[j] < wet_ * n0_) continue;
                 double dx = P.x[i] - P.x[j], dy = P.y[i] - P.y[j];
                 double r2 = dx * dx + dy * dy;
                 if (r2 >= re2 || r2 <= 0) continue;
@@ -65,7 +67,7 @@ public:
     }
 
 private:
-    double n0_, re_, alpha_, lower_, upper_;
+    double n0_, re_, alpha_, lower_, upper_, wet_;
     bool excludeDry_;
 };
 

@@ -4,6 +4,7 @@
 // time, front x, and Z = (x - origin)/length and T = t sqrt(2g/length) when
 // `length` is given (Koshizuka & Oka's dimensionless axes).
 
+#include "surgeFront.hpp"
 #include "FunctionObject.hpp"
 #include "caseIO/Time.hpp"
 #include "mpsSolver/MpsSolver.hpp"
@@ -13,7 +14,6 @@
 
 namespace mps {
 
-double surgeFrontPosition(const MpsFields& f, double re);
 
 class SurgeFront : public FunctionObject {
 public:

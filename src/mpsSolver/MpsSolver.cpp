@@ -79,6 +79,7 @@ void MpsSolver::readSolution()
                                                               "quasiCompressibility (Pa^-1) must be >= 0");
     settings_.dummyPressure = m.getWordOf("dummyPressure", {"hydrostatic", "none"}, "hydrostatic") == "hydrostatic";
     settings_.detachedGroupsZero = m.getWordOf("detachedGroups", {"zeroPressure", "none"}, "zeroPressure") == "zeroPressure";
+    settings_.clampNegativePressure = m.getWordOf("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
     settings_.neighbourSkin = m.getCheckedOrDefault<double>("neighbourSkin", 0.5, nonNegative, "neighbourSkin (× l0) must be >= 0");
     double height = std::max(domainMax_.y - domainMin_.y, params_.l0);
     double gmag = mag(phys_.g);
@@ -128,6 +129,7 @@ void MpsSolver::printSetup(std::ostream& os) const
     if (settings_.collision)
         os << "    collision correction below " << settings_.collisionDistance << " l0, restitution " << settings_.restitution << '\n';
     if (settings_.compressibility > 0) os << "    quasi-compressibility " << settings_.compressibility << " Pa^-1\n";
+    if (settings_.clampNegativePressure) os << "    negative pressure set to zero after the solve\n";
     if (settings_.dummyPressure) os << "    dummy-particle pressure in the gradient (wall + rho g dy)\n";
     os << "Inactive effects (not computed):\n";
     if (!viscosityActive()) os << "    viscosity (nu = 0)\n";

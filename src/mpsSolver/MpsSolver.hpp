@@ -13,6 +13,7 @@
 #include "ppeSource/PpeSourceModel.hpp"
 #include "pressureGradient/PressureGradientModel.hpp"
 
+#include <functional>
 #include <iosfwd>
 #include <memory>
 
@@ -32,6 +33,7 @@ struct MpsSettings {
     double compressibility = 1e-8;    // Pa⁻¹, diagonal term κ ρ/Δt²
     bool dummyPressure = true;        // dummies carry wall pressure + ρ g Δy in the gradient
     bool detachedGroupsZero = true;   // a PPE group with no p = 0 particle is set to p = 0
+    bool clampNegativePressure = true;  // p := max(p, 0) after the solve (Koshizuka's removeNegativePressure)
     double neighbourSkin = 0.5;       // × l0, list radius margin
     double maxSpeed = 0;              // m/s, 0 = derived from the domain height
     bool stopOnSolverFailure = true;  // solvers.p.onFailure fatal|warn
@@ -51,6 +53,10 @@ public:
     void step();
     // Writes the current state as a time folder (atomically).
     void write();
+    // Runs after every time folder written, with the state written (the last
+    // good one on a safety-limit stop): VTK output follows the time folders.
+    using WriteHook = std::function<void(const Particles&, const std::vector<char>& surface, double t)>;
+    void setWriteHook(WriteHook hook) { writeHook_ = std::move(hook); }
 
     const MpsFields& fields() const { return f_; }
     MpsFields& fields() { return f_; }
@@ -119,6 +125,7 @@ private:
     double lastGoodTime_ = 0, lastGoodDeltaT_ = 0;
     long lastGoodIndex_ = 0;
     long totalIterations_ = 0, steps_ = 0;
+    WriteHook writeHook_;
 };
 
 } // namespace mps

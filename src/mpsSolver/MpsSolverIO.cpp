@@ -63,6 +63,9 @@ void MpsSolver::readStartTime()
     y0_.resize(P.size() - nf);
     RigidMotion m = motion_->at(time_.value());
     for (std::size_t i = nf; i < P.size(); ++i) motion_->restPosition(m, P.x[i], P.y[i], x0_[i - nf], y0_[i - nf]);
+    // Written rest positions are exact (restart bit for bit); the inverse transform is off by round-off.
+    if (fs::exists(fs::path(dir) / "positions0")) readVectorField((fs::path(dir) / "positions0").string(), x0_, y0_);
+    check(x0_.size() + nf, "positions0");
 
     // Work arrays sized once: the time loop allocates nothing after this.
     f_.n.assign(nu, 0);
@@ -151,14 +154,16 @@ void MpsSolver::writeState(const Particles& P, const std::vector<char>& surface,
         std::fill(d.begin(), d.end(), 0.0);
         for (std::size_t i = 0; i < f_.surfaceVector.size() && i < d.size(); ++i) d[i] = f_.surfaceVector[i];
         writeScalarField(dir + "/surfaceVector", header("scalarField", "surfaceVector"), d, prec);
+        if (motionActive()) writeVectorField(dir + "/positions0", header("vectorField", "positions0"), x0_, y0_, prec);
         fs::create_directories(dir + "/uniform");
         std::ofstream os(dir + "/uniform/time");
         os << foamFileHeader({"dictionary", "time", name + "/uniform", WriteFormat::ascii}) << std::setprecision(17)
            << "value           " << t << ";\nname            \"" << name << "\";\nindex           " << index
-           << ";\ndeltaT          " << dt << ";\n";
+           << ";\ndeltaT          " << dt << ";\nbeginTime       " << time_.beginTime() << ";\n";
         if (!os) throw FoamError("Cannot write " + dir + "/uniform/time");
     });
     time_.purge(name);
+    if (writeHook_) writeHook_(P, surface, t);
 }
 
 } // namespace mps

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 
 namespace mps {
 
@@ -106,7 +107,10 @@ void MpsSolver::solvePressure()
         }
         std::cout << "--> FOAM Warning: " << msg << '\n';
     }
-    for (std::size_t i = 0; i < n; ++i) P.p[i] = sol_[static_cast<Eigen::Index>(i)];
+    // Water cannot hold tension: a negative pressure is a surface particle the
+    // detector missed, and would pull particles together.
+    const double floor = settings_.clampNegativePressure ? 0.0 : -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < n; ++i) P.p[i] = std::max(sol_[static_cast<Eigen::Index>(i)], floor);
     setDummyPressure();
 }
 

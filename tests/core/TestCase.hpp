@@ -64,3 +64,62 @@ inline std::string copyCase(const std::string& tutorial, const std::string& name
 inline int run(const std::string& cmd) { return std::system(cmd.c_str()); }
 
 } // namespace mpsTest
+
+#include "caseIO/Time.hpp"
+#include "caseIO/TimeFolders.hpp"
+#include "dictionary/DictionaryEdit.hpp"
+#include "dictionary/DictionaryParser.hpp"
+#include "mpsSolver/MpsSolver.hpp"
+
+#include <iostream>
+#include <sstream>
+
+namespace mpsTest {
+
+// Sets "key=value" entries in a case file, as mpsDictionary -set does.
+inline void setEntries(const std::string& file, const std::vector<std::pair<std::string, std::string>>& kv)
+{
+    std::string text = mps::DictionaryParser::loadFile(file, file)->text;
+    for (const auto& [k, v] : kv) text = mps::setEntryText(text, file, k, v);
+    std::ofstream(file) << text;
+}
+
+// The paper's Table 1 as mpsSchemes entries.
+inline std::vector<std::pair<std::string, std::string>> method(const std::string& name)
+{
+    if (name == "traditional") return {{"ppeSourceModel", "numberDensity"}, {"freeSurfaceModel", "numberDensity"}};
+    if (name == "MPS-MST") return {{"ppeSourceModel", "mixed"}, {"freeSurfaceModel", "numberDensity"}};
+    return {{"ppeSourceModel", "mixed"}, {"freeSurfaceModel", "surfaceVector"}};
+}
+
+inline void generate(const std::string& dir)
+{
+    std::string cmd = std::string(MPS_BLOCKPARTICLES) + " -case " + dir + " > " + dir + "/log.mpsBlockParticles 2>&1";
+    if (run(cmd) != 0) throw std::runtime_error("mpsBlockParticles failed in " + dir);
+}
+
+// Swallows the solver's log while a test runs it in-process.
+class QuietLog {
+public:
+    QuietLog() : old_(std::cout.rdbuf(sink_.rdbuf())) {}
+    ~QuietLog() { std::cout.rdbuf(old_); }
+private:
+    std::ostringstream sink_;
+    std::streambuf* old_;
+};
+
+// Runs the case in-process to its endTime, calling onStep after every step.
+template<class OnStep> void runCase(const std::string& dir, OnStep onStep)
+{
+    QuietLog quiet;
+    mps::Time time(dir);
+    mps::MpsSolver solver(time);
+    while (time.running()) {
+        solver.setDeltaT();
+        time.increment();
+        solver.step();
+        onStep(solver, time);
+    }
+}
+
+} // namespace mpsTest

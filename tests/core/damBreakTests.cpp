@@ -1,2 +1,72 @@
+// Dam break of Koshizuka & Oka (1996) (tutorials/damBreak/koshizukaOka2D,
+// l0 = L/40): the surge front Z = z/L against the experiment at T = t sqrt(2g/L),
+// RMS over the experimental points with T <= 2.8. Front = furthest fluid
+// particle that has a fluid neighbour (the surgeFront function object).
+
+#include "TestCase.hpp"
+#include "functionObjects/surgeFront.hpp"
+
 #include <gtest/gtest.h>
-TEST(Placeholder, Pending) { GTEST_SKIP(); }
+
+#include <cmath>
+#include <fstream>
+#include <map>
+
+using namespace mps;
+
+namespace {
+
+constexpr double L = 0.146, TMax = 2.8;
+
+std::vector<std::pair<double, double>> experiment()
+{
+    std::ifstream in(std::string(MPS_SOURCE_DIR) + "/tutorials/damBreak/koshizukaOka2D/validation/koshizukaOka1996_front.csv");
+    std::vector<std::pair<double, double>> pts;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
+        double T = std::stod(line.substr(0, line.find(','))), Z = std::stod(line.substr(line.find(',') + 1));
+        if (T <= TMax) pts.emplace_back(T, Z);
+    }
+    return pts;
+}
+
+double frontRms(const std::string& methodName)
+{
+    std::string dir = mpsTest::copyCase("damBreak/koshizukaOka2D", "dam" + methodName);
+    mpsTest::setEntries(dir + "/system/mpsSchemes", mpsTest::method(methodName));
+    mpsTest::setEntries(dir + "/system/controlDict", {{"endTime", "0.25"}});
+    mpsTest::generate(dir);
+    std::vector<double> T{0}, Z{1};
+    mpsTest::runCase(dir, [&](const MpsSolver& s, const Time& t) {
+        T.push_back(t.value() * std::sqrt(2 * mag(s.physics().g) / L));
+        Z.push_back(surgeFrontPosition(s.fields(), s.parameters().reNumberDensity) / L);
+    });
+    double se = 0;
+    auto pts = experiment();
+    for (auto [te, ze] : pts) {
+        std::size_t k = 1;
+        while (k + 1 < T.size() && T[k] < te) ++k;
+        double w = (te - T[k - 1]) / (T[k] - T[k - 1]);
+        double z = Z[k - 1] + w * (Z[k] - Z[k - 1]);
+        se += (z - ze) * (z - ze);
+    }
+    double rms = std::sqrt(se / pts.size());
+    std::printf("%s: RMS(Z - Z_exp) over %zu points with T <= %.1f = %.3f\n", methodName.c_str(), pts.size(), TMax, rms);
+    return rms;
+}
+
+} // namespace
+
+TEST(DamBreak, SurgeFrontMatchesKoshizukaOka)
+{
+    ASSERT_EQ(experiment().size(), 8u);
+    std::map<std::string, double> rms;
+    for (const char* m : {"traditional", "MPS-MST", "MPS-MST-MFS"}) rms[m] = frontRms(m);
+    double best = 1e9;
+    for (const auto& [m, r] : rms) {
+        EXPECT_LE(r, 0.32) << m;
+        best = std::min(best, r);
+    }
+    EXPECT_LE(best, 0.30);
+}

@@ -1,2 +1,100 @@
+// Hydrostatic tank (tutorials/hydrostatic/tank2D: l0 = 0.01 m, h = 0.3 m,
+// 2 s): pressure against ρ g d for each method of the paper's Table 1.
+//
+// d is a particle's depth below the free surface, the surface being the mean
+// height of the surface-flagged particles plus l0/2 (a particle stands for a
+// cell of size l0). Errors are relative to ρ g h and taken over the fluid
+// particles the detector did not flag.
+
+#include "TestCase.hpp"
+
 #include <gtest/gtest.h>
-TEST(Placeholder, Pending) { GTEST_SKIP(); }
+
+#include <cmath>
+
+using namespace mps;
+
+namespace {
+
+struct Figures {
+    double maxInstant = 0, rmsInstant = 0, rmsAveraged = 0, maxAveraged = 0, interiorDensity = 0;
+};
+
+Figures runTank(const std::string& methodName)
+{
+    std::string dir = mpsTest::copyCase("hydrostatic/tank2D", "hydro" + methodName);
+    mpsTest::setEntries(dir + "/system/mpsSchemes", mpsTest::method(methodName));
+    mpsTest::generate(dir);
+
+    const double averageFrom = 1.5;
+    std::vector<double> pSum;
+    double tSum = 0, surfaceSum = 0;
+    Figures fig;
+    mpsTest::runCase(dir, [&](const MpsSolver& s, const Time& t) {
+        const Particles& P = s.fields().particles;
+        const double l0 = s.parameters().l0, rho = s.physics().rho, g = mag(s.physics().g);
+        double ys = 0;
+        int ns = 0;
+        for (std::size_t i = 0; i < P.nFluid; ++i)
+            if (s.fields().surface[i]) { ys += P.y[i]; ++ns; }
+        const double surface = ys / std::max(ns, 1) + 0.5 * l0;
+        if (t.value() >= averageFrom - 1e-9) {
+            pSum.resize(P.nFluid, 0.0);
+            for (std::size_t i = 0; i < P.nFluid; ++i) pSum[i] += P.p[i] * t.deltaT();
+            tSum += t.deltaT();
+            surfaceSum += surface * t.deltaT();
+        }
+        if (t.running()) return;
+        // Final time: instantaneous and averaged figures.
+        const double h = surface - s.domainMin().y, ref = rho * g * h;
+        const double avgSurface = surfaceSum / tSum;
+        double se = 0, sa = 0, dens = 0;
+        int n = 0, nd = 0;
+        for (std::size_t i = 0; i < P.nFluid; ++i) {
+            if (s.fields().surface[i]) continue;
+            double e = (P.p[i] - rho * g * (surface - P.y[i])) / ref;
+            double a = (pSum[i] / tSum - rho * g * (avgSurface - P.y[i])) / ref;
+            fig.maxInstant = std::max(fig.maxInstant, std::abs(e));
+            fig.maxAveraged = std::max(fig.maxAveraged, std::abs(a));
+            se += e * e;
+            sa += a * a;
+            ++n;
+            if (P.y[i] < surface - 3 * l0) {
+                dens += s.fields().n[i] / s.parameters().numberDensity.n0;
+                ++nd;
+            }
+        }
+        fig.rmsInstant = std::sqrt(se / n);
+        fig.rmsAveraged = std::sqrt(sa / n);
+        fig.interiorDensity = dens / nd;
+    });
+    std::printf("%s at 2 s: instantaneous max %.2f %% RMS %.2f %%; averaged over the last 0.5 s max %.2f %% RMS %.2f %%;"
+                " interior n/n0 %.4f\n",
+                methodName.c_str(), 100 * fig.maxInstant, 100 * fig.rmsInstant, 100 * fig.maxAveraged,
+                100 * fig.rmsAveraged, fig.interiorDensity);
+    return fig;
+}
+
+} // namespace
+
+TEST(HydrostaticTank, MpsMstMfsMatchesRhoGDepth)
+{
+    Figures f = runTank("MPS-MST-MFS");
+    EXPECT_LE(f.maxInstant, 0.05);
+    EXPECT_LE(f.rmsInstant, 0.02);
+    EXPECT_NEAR(f.interiorDensity, 1.0, 0.02);
+}
+
+TEST(HydrostaticTank, MpsMstAveragedPressureMatches)
+{
+    Figures f = runTank("MPS-MST");
+    EXPECT_LE(f.rmsAveraged, 0.05);
+    EXPECT_NEAR(f.interiorDensity, 1.0, 0.02);
+}
+
+TEST(HydrostaticTank, TraditionalAveragedPressureMatches)
+{
+    Figures f = runTank("traditional");
+    EXPECT_LE(f.rmsAveraged, 0.05);
+    EXPECT_NEAR(f.interiorDensity, 1.0, 0.02);
+}

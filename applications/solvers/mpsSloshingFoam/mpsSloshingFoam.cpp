@@ -36,6 +36,9 @@ int run(int argc, char** argv)
     MpsSolver solver(runTime);
     solver.printSetup(std::cout);
     auto functions = FunctionObject::New(runTime.controlDict(), solver, runTime);
+    solver.setWriteHook([&](const Particles& P, const std::vector<char>& surface, double t) {
+        for (auto& fo : functions) fo->write(P, surface, t);
+    });
     for (auto& fo : functions) fo->execute();
     installStopSignalHandlers();
 
@@ -63,6 +66,8 @@ int run(int argc, char** argv)
     solver.profile().print(std::cout);
     std::cout << "\nSteps " << solver.steps() << ", mean PPE iterations "
               << (solver.steps() ? double(solver.totalSolverIterations()) / double(solver.steps()) : 0.0) << "\n";
+    std::cout << "WallTime = " << std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()
+              << " s\n";
     std::cout << "\nEnd\n\n";
     return 0;
 }
