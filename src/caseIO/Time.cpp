@@ -15,12 +15,12 @@ const auto positive = [](const double& v) { return v > 0; };
 Time::Time(const std::string& caseDir) : case_(caseDir), dictPath_(path("system/controlDict"))
 {
     read();
-    startTime_ = selectStartTime();
-    t_ = startTime_;
-    startName_ = timeName(startTime_);
+    TimeDir start = selectStartTime();
+    startTime_ = beginTime_ = t_ = start.value;
+    startName_ = start.name;
+    readTimeState();
     for (const auto& td : listTimes(case_))
         if (td.value <= startTime_ + 1e-12) written_.push_back(td.name);
-    writeIndex_ = 0;
 }
 
 void Time::read()
@@ -56,7 +56,7 @@ void Time::read()
     runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
 }
 
-double Time::selectStartTime() const
+TimeDir Time::selectStartTime() const
 {
     const Dictionary& d = controlDict_;
     std::string from = d.getWordOf("startFrom", {"firstTime", "startTime", "latestTime"}, "startTime");
@@ -67,12 +67,38 @@ double Time::selectStartTime() const
         if (!fs::is_directory(path(name)))
             throw FoamError("startFrom startTime: the start time folder '" + name + "' does not exist in " + case_ +
                             "\n  Create it (run mpsBlockParticles) or use startFrom latestTime.");
-        return st;
+        return {st, name};
     }
     if (times.empty())
         throw FoamError("startFrom " + from + ": no time folders in " + case_ +
                         "\n  Create the initial time folder first (run mpsBlockParticles).");
-    return from == "firstTime" ? times.front().value : times.back().value;
+    return from == "firstTime" ? times.front() : times.back();
+}
+
+void Time::readTimeState()
+{
+    // The folder name is rounded to timePrecision; uniform/time has the exact
+    // value, the step and the write schedule's origin, so a restart continues
+    // bit for bit. It is trusted only when it names this folder.
+    fs::path file = fs::path(path(startName_)) / "uniform/time";
+    if (!fs::exists(file)) return;
+    Dictionary td = Dictionary::readFile(file.string(), startName_ + "/uniform/time");
+    const double value = td.getOrDefault<double>("value", t_);
+    int p = 1;
+    while (p <= 17 && mps::timeName(value, p) != startName_) ++p;
+    if (p > 17) {
+        std::cout << "--> FOAM Warning: time value " << value << " in " << startName_
+                  << "/uniform/time does not match the folder name; using " << startTime_ << '\n';
+        return;
+    }
+    timePrecision_ = std::max(timePrecision_, p);  // a precision raised by the earlier run stays raised
+    startTime_ = t_ = value;
+    beginTime_ = td.getOrDefault<double>("beginTime", startTime_);
+    const double lastDeltaT = td.getOrDefault<double>("deltaT", 0.0);
+    restoreState(td.getOrDefault<long>("index", 0), lastDeltaT);
+    // The write index the last increment of the earlier run computed.
+    if (writeControl_ != WriteControl::timeStep)
+        writeIndex_ = static_cast<long>(std::floor((t_ - beginTime_ + 0.5 * lastDeltaT) / writeInterval_));
 }
 
 std::string Time::timeName() const { return timeName(t_); }
@@ -98,15 +124,18 @@ void Time::setDeltaT(double dt)
     if (writeControl_ == WriteControl::adjustableRunTime) {
         // Land exactly on the next write time, spreading the remainder over the
         // steps left so no tiny step appears just before a write.
-        double next = startTime_ + (writeIndex_ + 1) * writeInterval_;
+        double next = beginTime_ + (writeIndex_ + 1) * writeInterval_;
         double left = next - t_;
         if (left > 0) {
             double steps = std::ceil(left / dt_ * (1 - 1e-9));
             if (steps >= 1) dt_ = left / steps;
         }
     }
+    // Round-off in t must not cut a step by a few ulps: a run that stops at
+    // endTime takes the same steps as a longer run passing that time.
     double toEnd = endTime_ - t_;
-    if (toEnd > 0 && dt_ > toEnd) dt_ = toEnd;
+    cutToEnd_ = toEnd > 0 && dt_ > toEnd * (1 + 1e-9);
+    if (cutToEnd_) dt_ = toEnd;
 }
 
 void Time::increment()
@@ -127,7 +156,7 @@ void Time::increment()
         break;
     case WriteControl::runTime:
     case WriteControl::adjustableRunTime: {
-        long wi = static_cast<long>(std::floor((t_ - startTime_ + 0.5 * dt_) / writeInterval_));
+        long wi = static_cast<long>(std::floor((t_ - beginTime_ + 0.5 * dt_) / writeInterval_));
         if (wi > writeIndex_) {
             writeIndex_ = wi;
             writeTime_ = true;
@@ -135,7 +164,8 @@ void Time::increment()
         break;
     }
     }
-    if (std::abs(t_ - endTime_) < 0.5 * dt_) t_ = endTime_;
+    if (cutToEnd_) t_ = endTime_;
+    cutToEnd_ = false;
     switch (stopAt_) {
     case StopAt::writeNow: writeTime_ = true; stopRequested_ = true; break;
     case StopAt::noWriteNow: writeTime_ = false; stopRequested_ = true; break;

@@ -4,6 +4,7 @@
 
 #include "../dictionary/Dictionary.hpp"
 #include "FieldIO.hpp"
+#include "TimeFolders.hpp"
 
 #include <filesystem>
 #include <string>
@@ -23,6 +24,10 @@ public:
 
     double value() const { return t_; }
     double startTime() const { return startTime_; }
+    // Where runTime/adjustableRunTime count write times from: the start of the
+    // first run, carried through restarts in uniform/time so that a restarted
+    // run writes at the same times (and takes the same steps) as one that never stopped.
+    double beginTime() const { return beginTime_; }
     double endTime() const { return endTime_; }
     double deltaT() const { return dt_; }
     long timeIndex() const { return index_; }
@@ -60,14 +65,15 @@ public:
 
 private:
     void read();
-    double selectStartTime() const;
+    TimeDir selectStartTime() const;
+    void readTimeState();
 
     std::string case_;
     std::string dictPath_;
     Dictionary controlDict_;
     std::filesystem::file_time_type mtime_{};
 
-    double t_ = 0, startTime_ = 0, endTime_ = 0, dt_ = 0;
+    double t_ = 0, startTime_ = 0, endTime_ = 0, dt_ = 0, beginTime_ = 0;
     long index_ = 0;
     std::string startName_;
     StopAt stopAt_ = StopAt::endTime;
@@ -83,6 +89,7 @@ private:
     bool runTimeModifiable_ = true;
     bool writeTime_ = false;
     bool stopRequested_ = false;
+    bool cutToEnd_ = false;  // the coming step was shortened to land on endTime
 };
 
 } // namespace mps

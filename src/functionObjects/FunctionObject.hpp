@@ -1,8 +1,10 @@
 #pragma once
 // Function objects, OpenFOAM style: configured in the `functions`
 // sub-dictionary of system/controlDict, selected by `type`, run after every
-// step, writing under postProcessing/<name>/<startTime>/.
+// step (and, for output such as VTK, at every written time), writing under
+// postProcessing/<name>/<startTime>/.
 
+#include "particles/Particles.hpp"
 #include "runTimeSelection/RunTimeSelection.hpp"
 
 #include <fstream>
@@ -27,6 +29,9 @@ public:
     const std::string& name() const { return name_; }
     // Called after each step (and once at the start time).
     virtual void execute() = 0;
+    // Called after the solver wrote a time folder, with the state it wrote
+    // (the last good one when a safety limit stopped the run).
+    virtual void write(const Particles& P, const std::vector<char>& surface, double t) {}
 
 protected:
     FunctionObject(const std::string& name, const Time& time);

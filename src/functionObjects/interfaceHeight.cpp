@@ -7,6 +7,7 @@
 // (domainMin.y) in the tank frame. Written to postProcessing/<name>/<t0>/height.dat.
 
 #include "FunctionObject.hpp"
+#include "Sampling.hpp"
 #include "caseIO/Time.hpp"
 #include "mpsSolver/MpsSolver.hpp"
 
@@ -14,6 +15,20 @@
 #include <iomanip>
 
 namespace mps {
+
+double interfaceElevation(const MpsFields& f, const MotionModel& m, const RigidMotion& state, double gaugeX,
+                          double l0, double nMin, double bottom)
+{
+    const Particles& P = f.particles;
+    double top = -1e300;
+    for (std::size_t i = 0; i < P.nFluid; ++i) {
+        if (f.n[i] < nMin) continue;
+        double x0, y0;
+        m.restPosition(state, P.x[i], P.y[i], x0, y0);
+        if (std::abs(x0 - gaugeX) <= l0 && y0 > top) top = y0;
+    }
+    return top > -1e300 ? top + 0.5 * l0 - bottom : 0.0;
+}
 
 class InterfaceHeight : public FunctionObject {
 public:
@@ -34,23 +49,12 @@ public:
     }
     void execute() override
     {
-        const MpsFields& f = solver_.fields();
-        const Particles& P = f.particles;
         const MotionModel& m = solver_.motion();
         const RigidMotion state = m.at(time_.value());
-        const double l0 = solver_.parameters().l0, nmin = minDensity_ * solver_.parameters().numberDensity.n0;
-        const double bottom = solver_.domainMin().y;
+        const double l0 = solver_.parameters().l0, nMin = minDensity_ * solver_.parameters().numberDensity.n0;
         os_ << time_.timeName();
-        for (const Vector& loc : locations_) {
-            double top = -1e300;
-            for (std::size_t i = 0; i < P.nFluid; ++i) {
-                if (f.n[i] < nmin) continue;
-                double x0, y0;
-                m.restPosition(state, P.x[i], P.y[i], x0, y0);
-                if (std::abs(x0 - loc.x) <= l0 && y0 > top) top = y0;
-            }
-            os_ << ' ' << (top > -1e300 ? top + 0.5 * l0 - bottom : 0.0);
-        }
+        for (const Vector& loc : locations_)
+            os_ << ' ' << interfaceElevation(solver_.fields(), m, state, loc.x, l0, nMin, solver_.domainMin().y);
         os_ << '\n';
         os_.flush();
     }

@@ -1,12 +1,17 @@
 // probes: pressure at points fixed to the tank (OpenFOAM's `type probes;
 // fields (p); probeLocations ((x y z) ...);`). A probe reads the kernel-
 // weighted mean pressure of the fluid and wall particles within `radius`
-// (default 2.1 l0) of the point, W = re/r - 1 as in the MPS kernel; with no
-// particle in range (a dry sensor) it reads 0. Locations are given in the tank
-// frame at rest and move with the tank. Written in OpenFOAM's column format to
-// postProcessing/<name>/<t0>/p.
+// (default 2.1 l0) of the point, W = R/r - 1 as in the MPS kernel; with no
+// particle in range (a dry sensor) it reads 0. Dummy particles are left out:
+// their pressure is only a push for the gradient, not a solution of the PPE.
+// Locations are given in the tank frame at rest and move with the tank.
+//
+// Written to postProcessing/<name>/<t0>/p in OpenFOAM's column format
+// (probes.C): "# Probe k (x y z)" lines, a "# Probe 0 1 ..." and a "# Time"
+// line, then one row per step, columns of width writePrecision + 7.
 
 #include "FunctionObject.hpp"
+#include "Sampling.hpp"
 #include "caseIO/Time.hpp"
 #include "mpsOperators/Kernel.hpp"
 #include "mpsSolver/MpsSolver.hpp"
@@ -35,39 +40,45 @@ public:
     Probes(const std::string& name, const Dictionary& dict, const MpsSolver& solver, const Time& time)
         : FunctionObject(name, time), solver_(solver), locations_(dict.get<std::vector<Vector>>("probeLocations")),
           radius_(solver.parameters().l0 *
-                  dict.getCheckedOrDefault<double>("radius", 2.1, [](const double& v) { return v > 0; }, "radius (× l0) must be > 0"))
+                  dict.getCheckedOrDefault<double>("radius", 2.1, [](const double& v) { return v > 0; }, "radius (× l0) must be > 0")),
+          precision_(time.writePrecision()), width_(precision_ + 7)
     {
         auto fields = dict.getOrDefault<std::vector<std::string>>("fields", {"p"});
         for (const auto& fld : fields)
             if (fld != "p") dict.failValue("fields", "only the field p can be probed");
         if (locations_.empty()) dict.failValue("probeLocations", "give at least one location");
-        if (openOutput(os_, "p")) {
-            for (std::size_t k = 0; k < locations_.size(); ++k)
-                os_ << "# Probe " << k << " (" << locations_[k].x << ' ' << locations_[k].y << ' ' << locations_[k].z << ")\n";
-            os_ << "#" << std::setw(13) << "Probe";
-            for (std::size_t k = 0; k < locations_.size(); ++k) os_ << std::setw(15) << k;
-            os_ << "\n#" << std::setw(13) << "Time\n";
-        }
-        os_ << std::setprecision(8);
+        if (openOutput(os_, "p")) writeHeader();
+        os_ << std::setprecision(precision_);
     }
     void execute() override
     {
         const MotionModel& m = solver_.motion();
         RigidMotion state = m.at(time_.value());
-        os_ << std::setw(14) << time_.timeName();
+        os_ << std::setw(width_) << time_.timeName();
         for (const Vector& loc : locations_) {
             double x, y, u, v;
             m.place(state, loc.x, loc.y, x, y, u, v);
-            os_ << std::setw(15) << probePressure(solver_.fields().particles, x, y, radius_);
+            os_ << ' ' << std::setw(width_) << probePressure(solver_.fields().particles, x, y, radius_);
         }
         os_ << '\n';
         os_.flush();
     }
 
 private:
+    void writeHeader()
+    {
+        os_ << std::setprecision(precision_);
+        for (std::size_t k = 0; k < locations_.size(); ++k)
+            os_ << "# Probe " << k << " (" << locations_[k].x << ' ' << locations_[k].y << ' ' << locations_[k].z << ")\n";
+        os_ << '#' << std::setw(width_ - 1) << "Probe";
+        for (std::size_t k = 0; k < locations_.size(); ++k) os_ << ' ' << std::setw(width_) << k;
+        os_ << "\n#" << std::setw(width_ - 1) << "Time" << '\n';
+    }
+
     const MpsSolver& solver_;
     std::vector<Vector> locations_;
     double radius_;
+    int precision_, width_;
     std::ofstream os_;
 };
 
