@@ -30,7 +30,7 @@ SolverPerformance LinearSolver::solve(const SparseMatrix& A, const Eigen::Vector
         perf.converged = true;
         return perf;
     }
-    perf.initialResidual = (b - A * x).norm() / bnorm;
+    perf.initialResidual = residual(A, b, x) / bnorm;
     double target = std::max(tolerance_, relTol_ * perf.initialResidual);
     if (perf.initialResidual <= target) {
         perf.finalResidual = perf.initialResidual;
@@ -38,10 +38,18 @@ SolverPerformance LinearSolver::solve(const SparseMatrix& A, const Eigen::Vector
         return perf;
     }
     perf.iterations = iterate(A, b, x, target);
-    perf.finalResidual = (b - A * x).norm() / bnorm;
+    perf.finalResidual = residual(A, b, x) / bnorm;
     // A direct solve is judged by the residual it reached, with a little slack for round-off.
     perf.converged = x.allFinite() && perf.finalResidual <= std::max(target, 1e-10) * 1.0001;
     return perf;
+}
+
+double LinearSolver::residual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x)
+{
+    r_.resize(b.size());
+    r_.noalias() = A * x;
+    r_ -= b;
+    return r_.norm();
 }
 
 } // namespace mps

@@ -42,7 +42,10 @@ protected:
     int maxIter_;
 
 private:
+    double residual(const SparseMatrix& A, const Eigen::VectorXd& b, const Eigen::VectorXd& x);
+
     std::string name_;
+    Eigen::VectorXd r_;  // reused: no allocation per solve
 };
 
 } // namespace mps

@@ -98,8 +98,10 @@ TEST(Kernel, NumberDensityOfInteriorLatticeParticleIsN0)
 }
 
 // Bounds: exact to round-off on the lattice (the MPS operators are exact there
-// for these fields); on the lattice perturbed by ±10 % of l0 the stated
-// relative RMS / max bounds hold with margin over the measured values.
+// for these fields). On the lattice perturbed uniformly by ±10 % of l0 the
+// operators are not consistent; measured relative RMS / max (seed 7): gradient
+// 0.073 / 0.176, Laplacian 0.188 / 0.657, divergence 0.045 / 0.134. The bounds
+// below leave about 35 % margin over those.
 struct OperatorCase {
     double perturbation, gradRms, gradMax, lapRms, lapMax, divRms, divMax;
 };
@@ -118,9 +120,9 @@ TEST_P(OperatorAccuracy, GradientOfLinearField)
     gradient(L.x, L.y, phi, nl, L.x.size(), re, n0, gx, gy);
     const double g = std::hypot(a, b);
     Stats s = errorOver(L, [&](std::size_t i) { return std::hypot(gx[i] - a, gy[i] - b) / g; });
+    std::printf("gradient, perturbation %.2f l0: relative RMS %.4f, max %.4f\n", c.perturbation, s.rms, s.maxAbs);
     EXPECT_LE(s.rms, c.gradRms);
     EXPECT_LE(s.maxAbs, c.gradMax);
-    RecordProperty("relativeRms", std::to_string(s.rms));
 }
 
 TEST_P(OperatorAccuracy, LaplacianOfQuadraticField)
@@ -134,6 +136,7 @@ TEST_P(OperatorAccuracy, LaplacianOfQuadraticField)
     for (std::size_t i = 0; i < phi.size(); ++i) phi[i] = L.x[i] * L.x[i] + 2.0 * L.y[i] * L.y[i];  // ∇²φ = 6
     laplacian(L.x, L.y, phi, nl, L.x.size(), re, k.n0, k.lambda, lap);
     Stats s = errorOver(L, [&](std::size_t i) { return (lap[i] - 6.0) / 6.0; });
+    std::printf("laplacian, perturbation %.2f l0: relative RMS %.4f, max %.4f\n", c.perturbation, s.rms, s.maxAbs);
     EXPECT_LE(s.rms, c.lapRms);
     EXPECT_LE(s.maxAbs, c.lapMax);
 }
@@ -151,11 +154,12 @@ TEST_P(OperatorAccuracy, DivergenceOfLinearVelocity)
     }  // ∇·u = 3
     divergence(L.x, L.y, u, v, nl, L.x.size(), re, n0, div);
     Stats s = errorOver(L, [&](std::size_t i) { return (div[i] - 3.0) / 3.0; });
+    std::printf("divergence, perturbation %.2f l0: relative RMS %.4f, max %.4f\n", c.perturbation, s.rms, s.maxAbs);
     EXPECT_LE(s.rms, c.divRms);
     EXPECT_LE(s.maxAbs, c.divMax);
 }
 
 INSTANTIATE_TEST_SUITE_P(Layouts, OperatorAccuracy,
                          ::testing::Values(OperatorCase{0.0, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10},
-                                           OperatorCase{0.1, 0.25, 0.60, 0.30, 0.80, 0.25, 0.60}),
+                                           OperatorCase{0.1, 0.10, 0.25, 0.25, 0.90, 0.07, 0.20}),
                          [](const auto& info) { return info.param.perturbation == 0 ? "lattice" : "perturbed10pc"; });
