@@ -46,11 +46,15 @@ void MpsSolver::readStartTime()
     P.countTypes();
 
     const std::size_t nu = P.nUnknowns(), nf = P.nFluid;
-    for (std::size_t i = 0; i < nf; ++i)
-        if (P.x[i] < domainMin_.x || P.x[i] > domainMax_.x || P.y[i] < domainMin_.y || P.y[i] > domainMax_.y)
+    const RigidMotion atStart = motion_->at(time_.value());
+    for (std::size_t i = 0; i < nf; ++i) {
+        double x, y;  // tank frame
+        motion_->restPosition(atStart, P.x[i], P.y[i], x, y);
+        if (x < domainMin_.x || x > domainMax_.x || y < domainMin_.y || y > domainMax_.y)
             throw FoamError("Fluid particle " + std::to_string(i) + " at (" + std::to_string(P.x[i]) + " " +
                             std::to_string(P.y[i]) + ") in time " + time_.startTimeName() +
                             " is outside the tank given by constant/particleProperties (domainMin, domainMax)");
+    }
 
     fs::path timeFile = fs::path(dir) / "uniform/time";
     if (fs::exists(timeFile)) {

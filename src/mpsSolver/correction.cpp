@@ -32,14 +32,18 @@ void MpsSolver::checkSafetyLimits()
     const double tol = 0.5 * params_.l0;
     long bad = -1;
     int cause = 0;
+    // The domain is the tank at rest: positions are checked in the tank frame.
+    const bool moving = motionActive();
+    const RigidMotion m = moving ? motion_->at(time_.value()) : RigidMotion{};
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.nFluid; ++i) {
         int c = 0;
         double sp2 = P.u[i] * P.u[i] + P.v[i] * P.v[i];
+        double x = P.x[i], y = P.y[i];
+        if (moving) motion_->restPosition(m, P.x[i], P.y[i], x, y);
         if (!std::isfinite(P.x[i]) || !std::isfinite(P.y[i]) || !std::isfinite(sp2) || !std::isfinite(P.p[i]))
             c = 1;
-        else if (P.x[i] < domainMin_.x - tol || P.x[i] > domainMax_.x + tol || P.y[i] < domainMin_.y - tol ||
-                 P.y[i] > domainMax_.y + tol)
+        else if (x < domainMin_.x - tol || x > domainMax_.x + tol || y < domainMin_.y - tol || y > domainMax_.y + tol)
             c = 2;
         else if (sp2 > vmax2)
             c = 3;
@@ -57,8 +61,9 @@ void MpsSolver::checkSafetyLimits()
     os << "Safety limit: fluid particle " << i << " at time " << time_.timeName() << " s: ";
     if (cause == 1) os << "its position, velocity or pressure is not a number (the solution diverged)";
     if (cause == 2)
-        os << "it left the tank: position (" << P.x[i] << ' ' << P.y[i] << ") is outside (" << domainMin_.x << ' '
-           << domainMin_.y << ") - (" << domainMax_.x << ' ' << domainMax_.y << ")";
+        os << "it left the tank: position (" << P.x[i] << ' ' << P.y[i] << ") is outside the tank (" << domainMin_.x
+           << ' ' << domainMin_.y << ") - (" << domainMax_.x << ' ' << domainMax_.y << ")"
+           << (moving ? " in the tank frame" : "");
     if (cause == 3)
         os << "its speed " << std::sqrt(P.u[i] * P.u[i] + P.v[i] * P.v[i]) << " m/s exceeds maxSpeed "
            << settings_.maxSpeed << " m/s (system/mpsSolution.MPS.maxSpeed)";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <map>
 
 namespace mps {
@@ -18,10 +19,13 @@ struct Lattice {
 long cellsAlong(double length, double l0, const Dictionary& d, const char* what)
 {
     double n = length / l0;
-    long r = std::lround(n);
-    if (r < 2 || std::abs(n - static_cast<double>(r)) > 1e-6 * n)
-        throw FoamError("Tank " + std::string(what) + " " + std::to_string(length) + " m is not a whole number (>= 2) of l0 = " +
-                        std::to_string(l0) + " m in " + d.name() + "\n  Change l0 or the tank size.");
+    long r = std::max(2L, std::lround(n));
+    // A quick coarse run of a case made for a finer l0 should still start:
+    // the tank is rounded to the nearest whole number of l0, and the log says so.
+    if (std::abs(n - static_cast<double>(r)) > 1e-6 * n)
+        std::cout << "--> Warning: tank " << what << " " << length << " m in " << d.name()
+                  << " is not a whole number of l0 = " << l0 << " m; using " << static_cast<double>(r) * l0 << " m ("
+                  << r << " l0)\n";
     return r;
 }
 
@@ -39,6 +43,8 @@ BlockParticles generateBlockParticles(const Dictionary& dict, double rho, double
     const int dummyLayers = tank.getCheckedOrDefault<int>("dummyLayers", 2, [](const int& v) { return v >= 0; }, "dummyLayers must be >= 0");
     const long nx = cellsAlong(tmax.x - tmin.x, l0, tank, "width");
     const long ny = cellsAlong(tmax.y - tmin.y, l0, tank, "height");
+    tmax.x = tmin.x + static_cast<double>(nx) * l0;
+    tmax.y = tmin.y + static_cast<double>(ny) * l0;
     Lattice lat{l0, tmin};
     const double eps = 1e-6 * l0;
 
