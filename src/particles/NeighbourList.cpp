@@ -52,26 +52,25 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
     by_.assign(y.begin(), y.end());
     const double r2 = radius * radius;
     start_.resize(nRows + 1);
-    start_[0] = 0;
+    count_.resize(nRows);
 
-    auto visit = [&](std::size_t i, auto&& f) {
+    auto cellRange = [&](std::size_t i, int& x0, int& x1, int& y0, int& y1) {
         int cx = cellOf_[i] % ncx_, cy = cellOf_[i] / ncx_;
-        for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ncy_ - 1); ++jy)
-            for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, ncx_ - 1); ++jx) {
-                int c = jy * ncx_ + jx;
-                for (int k = cellStart_[static_cast<std::size_t>(c)]; k < cellStart_[static_cast<std::size_t>(c) + 1]; ++k) {
-                    int j = sorted_[static_cast<std::size_t>(k)];
-                    if (static_cast<std::size_t>(j) == i) continue;
-                    double dx = x[static_cast<std::size_t>(j)] - x[i], dy = y[static_cast<std::size_t>(j)] - y[i];
-                    if (dx * dx + dy * dy < r2) f(j);
-                }
-            }
+        x0 = std::max(cx - 1, 0);
+        x1 = std::min(cx + 1, ncx_ - 1);
+        y0 = std::max(cy - 1, 0);
+        y1 = std::min(cy + 1, ncy_ - 1);
     };
-
+    // Candidates: everything in the 3x3 cells, an upper bound of the row.
+    start_[0] = 0;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < nRows; ++i) {
+        int x0, x1, y0, y1;
+        cellRange(i, x0, x1, y0, y1);
         std::size_t c = 0;
-        visit(i, [&](int) { ++c; });
+        for (int jy = y0; jy <= y1; ++jy)
+            c += static_cast<std::size_t>(cellStart_[static_cast<std::size_t>(jy * ncx_ + x1) + 1] -
+                                          cellStart_[static_cast<std::size_t>(jy * ncx_ + x0)]);
         start_[i + 1] = c;
     }
     for (std::size_t i = 0; i < nRows; ++i) start_[i + 1] += start_[i];
@@ -79,9 +78,23 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
 
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < nRows; ++i) {
+        int x0, x1, y0, y1;
+        cellRange(i, x0, x1, y0, y1);
         int* out = idx_.data() + start_[i];
-        visit(i, [&](int j) { *out++ = j; });
-        std::sort(idx_.data() + start_[i], out);
+        int* first = out;
+        const double xi = x[i], yi = y[i];
+        for (int jy = y0; jy <= y1; ++jy) {
+            // The cells of one grid row are contiguous in the sorted list.
+            int k0 = cellStart_[static_cast<std::size_t>(jy * ncx_ + x0)];
+            int k1 = cellStart_[static_cast<std::size_t>(jy * ncx_ + x1) + 1];
+            for (int k = k0; k < k1; ++k) {
+                int j = sorted_[static_cast<std::size_t>(k)];
+                double dx = x[static_cast<std::size_t>(j)] - xi, dy = y[static_cast<std::size_t>(j)] - yi;
+                if (dx * dx + dy * dy < r2 && static_cast<std::size_t>(j) != i) *out++ = j;
+            }
+        }
+        std::sort(first, out);
+        count_[i] = static_cast<std::size_t>(out - first);
     }
 }
 

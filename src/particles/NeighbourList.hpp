@@ -15,10 +15,9 @@ public:
     void build(const std::vector<double>& x, const std::vector<double>& y, std::size_t nRows, double radius);
 
     const int* begin(std::size_t i) const { return idx_.data() + start_[i]; }
-    const int* end(std::size_t i) const { return idx_.data() + start_[i + 1]; }
-    std::size_t count(std::size_t i) const { return start_[i + 1] - start_[i]; }
-    std::size_t rows() const { return start_.empty() ? 0 : start_.size() - 1; }
-    std::size_t totalPairs() const { return start_.empty() ? 0 : start_.back(); }
+    const int* end(std::size_t i) const { return idx_.data() + start_[i] + count_[i]; }
+    std::size_t count(std::size_t i) const { return count_[i]; }
+    std::size_t rows() const { return count_.size(); }
     double radius() const { return radius_; }
 
     // Positions at the last build, for the rebuild check of a moving set.
@@ -32,7 +31,9 @@ private:
     double x0_ = 0, y0_ = 0;
     int ncx_ = 0, ncy_ = 0;
     std::vector<int> cellStart_, cellOf_, sorted_, insert_;
-    std::vector<std::size_t> start_;
+    // Row i occupies idx_[start_[i], start_[i] + count_[i]); rows are sized by
+    // the candidates of the 3x3 cells, so one distance pass fills them.
+    std::vector<std::size_t> start_, count_;
     std::vector<int> idx_;
     std::vector<double> bx_, by_;
 };
