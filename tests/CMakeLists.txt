@@ -9,3 +9,11 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
   add_subdirectory(core)
 endif()
+# Sloshing tests (tank motion, probes, gauges, misdetection, the DSME tutorial).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sloshing/CMakeLists.txt)
+  add_subdirectory(sloshing)
+endif()
+# Output tests (VTK/ParaView, restart, interruption).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/CMakeLists.txt)
+  add_subdirectory(output)
+endif()

@@ -205,8 +205,7 @@ void Time::purge(const std::string& justWritten)
     written_.push_back(justWritten);
     if (purgeWrite_ <= 0) return;
     while (static_cast<int>(written_.size()) > purgeWrite_) {
-        std::error_code ec;
-        if (written_.front() != startName_) fs::remove_all(path(written_.front()), ec);
+        if (written_.front() != startName_) removeTimeFolder(case_, written_.front());
         written_.erase(written_.begin());
     }
 }

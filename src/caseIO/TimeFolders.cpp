@@ -51,6 +51,16 @@ void removeStaleTemporaries(const std::string& caseDir)
     }
 }
 
+void removeTimeFolder(const std::string& caseDir, const std::string& name)
+{
+    fs::path dir = fs::path(caseDir) / name;
+    fs::path gone = fs::path(caseDir) / (tmpPrefix + name + ".purged");
+    std::error_code ec;
+    fs::remove_all(gone, ec);
+    fs::rename(dir, gone, ec);
+    fs::remove_all(ec ? dir : gone, ec);
+}
+
 void writeTimeFolderAtomically(const std::string& caseDir, const std::string& name,
                                const std::function<void(const std::string& dir)>& fill)
 {

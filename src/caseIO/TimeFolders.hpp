@@ -26,6 +26,10 @@ std::vector<TimeDir> listTimes(const std::string& caseDir);
 void writeTimeFolderAtomically(const std::string& caseDir, const std::string& name,
                                const std::function<void(const std::string& dir)>& fill);
 
+// Deletes a time folder; it is first renamed to a hidden temporary, so an
+// interrupted delete never leaves a visible, half-emptied time behind.
+void removeTimeFolder(const std::string& caseDir, const std::string& name);
+
 // Removes temporary folders left by an interrupted write.
 void removeStaleTemporaries(const std::string& caseDir);
 

@@ -93,6 +93,7 @@ private:
     // is written from the state read.
     void continueSeries()
     {
+        removeStaleTemporaries();
         const double t0 = time_.startTime();
         const PvdCollection::DataSet* s = pvd_.find(t0);
         const std::string kept = s ? s->file : "";
@@ -103,6 +104,16 @@ private:
         }
         pvd_.add(t0, kept);
         pvd_.write();
+    }
+
+    // Left by a run killed while writing a file (the file itself was never renamed into place).
+    void removeStaleTemporaries() const
+    {
+        std::error_code ec;
+        for (const auto& de : fs::directory_iterator(dir_, ec)) {
+            const std::string n = de.path().filename().string();
+            if (n.size() > 4 && n[0] == '.' && n.compare(n.size() - 4, 4, ".tmp") == 0) fs::remove(de.path(), ec);
+        }
     }
 
     const MpsSolver& solver_;

@@ -1,0 +1,215 @@
+// Pressure probes: the sampling on hand-made fields, the hydrostatic tank
+// (a probe reads ρ g depth within 5 %), OpenFOAM's postProcessing/probes
+// column format, and restarts that append without repeating a time.
+
+#include "SloshingTestCase.hpp"
+#include "functionObjects/Sampling.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <regex>
+
+using namespace sloshTest;
+
+namespace {
+
+std::string probesDict(const std::string& locations)
+{
+    return "probes { type probes; libs (sampling); fields (p); probeLocations (" + locations + "); }\n";
+}
+
+// A lattice of fluid (with walls and dummies of the generator) and p = a + b y.
+mps::Particles linearPressureTank(double a, double b)
+{
+    CaseSpec s;
+    s.l0 = 0.01;
+    s.width = 0.2;
+    s.height = 0.2;
+    s.depth = 0.15;
+    mps::Particles P = generate(s).particles;
+    for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = P.type[i] == mps::dummy ? 1e9 : a + b * P.y[i];
+    return P;
+}
+
+} // namespace
+
+TEST(ProbeSampling, KernelMeanOfALinearFieldIsExactInside)
+{
+    mps::Particles P = linearPressureTank(100, -9810);
+    const double R = 2.1 * 0.01;
+    // On a particle, between particles and off the lattice: the lattice is symmetric about each.
+    for (auto [x, y] : {std::pair{0.1, 0.05}, {0.105, 0.05}, {0.105, 0.055}})
+        EXPECT_NEAR(mps::probePressure(P, x, y, R), 100 - 9810 * y, 1e-9) << x << " " << y;
+}
+
+TEST(ProbeSampling, WallLineProbeReadsWallAndFluidNotDummies)
+{
+    // Dummies carry 1e9 here: any weight on them would show.
+    mps::Particles P = linearPressureTank(2000, -9810);
+    const double R = 2.1 * 0.01, y = 0.055;
+    double p = mps::probePressure(P, 0.0, y, R);
+    EXPECT_NEAR(p, 2000 - 9810 * y, 1e-6);
+    // Only the wall particles and their fluid neighbours are in range of the wall line.
+    for (std::size_t i = 0; i < P.size(); ++i) P.p[i] = P.type[i] == mps::wall ? 7.0 : P.p[i];
+    double pw = mps::probePressure(P, 0.0, y, R);
+    EXPECT_GT(std::abs(pw - p), 1.0) << "wall particles are not sampled";
+}
+
+TEST(ProbeSampling, DrySensorReadsZero)
+{
+    mps::Particles P = linearPressureTank(100, -9810);
+    EXPECT_EQ(mps::probePressure(P, 0.1, 0.5, 0.021), 0.0);
+}
+
+TEST(Probes, HydrostaticTankReadsRhoGDepth)
+{
+    // Resting water 0.3 m deep (top particle centre y = 0.3, where p = 0 is
+    // imposed) in a 0.4 m open tank, l0 = 0.01, MPS-MST-MFS; probes on both
+    // side-wall lines, on the bottom line and inside, at depths of 0.15 m and
+    // more (5 % of a shallower reading is below the resolution of l0 = 1 cm of
+    // water). The reading averaged over 0.2-1 s is compared with ρ g (0.3 - y).
+    CaseDir dir("hydrostaticProbes");
+    CaseSpec s;
+    s.l0 = 0.01;
+    s.width = 0.4;
+    s.height = 0.4;
+    s.depth = 0.3;
+    s.roof = false;
+    s.endTime = 1.0;
+    s.adjustTimeStep = true;
+    s.deltaT = 0.0005;
+    s.writeInterval = 100000;
+    const std::vector<std::pair<double, double>> pts = {{0, 0.05}, {0, 0.15}, {0.2, 0}, {0.2, 0.1}, {0.4, 0.05}};
+    std::string loc;
+    for (auto [x, y] : pts) loc += "(" + num(x) + " " + num(y) + " 0) ";
+    s.functions = probesDict(loc);
+    writeCase(dir.str(), s);
+    ASSERT_EQ(runSolver(dir.str()), 0) << readFile(dir / "log.mpsSloshingFoam");
+    auto rows = readRows(dir / "postProcessing/probes/0/p");
+    ASSERT_GT(rows.size(), 1000u);
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+        double sum = 0;
+        int n = 0;
+        for (const auto& r : rows)
+            if (r[0] >= 0.2) {
+                sum += r[k + 1];
+                ++n;
+            }
+        const double expected = 1000 * 9.81 * (0.3 - pts[k].second), mean = sum / n;
+        std::printf("probe %zu (%g, %g): mean %.1f Pa, rho g depth %.1f Pa (%+.1f %%)\n", k, pts[k].first,
+                    pts[k].second, mean, expected, 100 * (mean / expected - 1));
+        EXPECT_NEAR(mean, expected, 0.05 * expected) << "probe " << k << " at (" << pts[k].first << ", " << pts[k].second << ")";
+    }
+}
+
+namespace {
+
+// Sloshing-free tiny case with two probes, fixed step 1 ms.
+void writeProbeCase(const CaseDir& dir, double endTime)
+{
+    CaseSpec s;
+    s.endTime = endTime;
+    s.writeInterval = 10;
+    s.functions = probesDict("(0 0.05 0) (0.1 0.02 0)");
+    writeCase(dir.str(), s);
+}
+
+void setControl(const CaseDir& dir, const std::string& startFrom, double startTime, double endTime)
+{
+    std::string t = readFile(dir / "system/controlDict");
+    t = std::regex_replace(t, std::regex("startFrom [^;]*;"), "startFrom " + startFrom + ";");
+    t = std::regex_replace(t, std::regex("startTime [^;]*;"), "startTime " + num(startTime) + ";");
+    t = std::regex_replace(t, std::regex("endTime [^;]*;"), "endTime " + num(endTime) + ";");
+    writeFile(dir / "system/controlDict", t);
+}
+
+std::vector<double> times(const std::string& file)
+{
+    std::vector<double> t;
+    for (const auto& r : readRows(file)) t.push_back(r[0]);
+    return t;
+}
+
+// Times 0, 1 ms, ..., last, each once, in order.
+void expectEveryStepOnce(const std::vector<double>& t, double last)
+{
+    const std::size_t n = static_cast<std::size_t>(std::lround(last / 0.001)) + 1;
+    ASSERT_EQ(t.size(), n);
+    for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(t[i], 0.001 * double(i), 1e-9) << "row " << i;
+}
+
+} // namespace
+
+TEST(Probes, FileHasOpenFOAMProbesFormat)
+{
+    CaseDir dir("probeFormat");
+    writeProbeCase(dir, 0.005);
+    ASSERT_EQ(runSolver(dir.str()), 0) << readFile(dir / "log.mpsSloshingFoam");
+    const std::string file = dir / "postProcessing/probes/0/p";
+    ASSERT_TRUE(fs::exists(file));
+    auto L = lines(readFile(file));
+    ASSERT_GE(L.size(), 5u);
+    // OpenFOAM's probes.C: w = writePrecision + 7 = 15 here.
+    EXPECT_EQ(L[0], "# Probe 0 (0 0.05 0)");
+    EXPECT_EQ(L[1], "# Probe 1 (0.1 0.02 0)");
+    const std::string pad15(15, ' ');
+    EXPECT_EQ(L[2], "#" + std::string(9, ' ') + "Probe" + pad15 + "0" + pad15 + "1");
+    EXPECT_EQ(L[3], "#" + std::string(10, ' ') + "Time");
+    EXPECT_EQ(L[4].size(), 15u + 2 * 16u) << "'" << L[4] << "'";
+    EXPECT_EQ(L[4].substr(0, 15), std::string(14, ' ') + "0");
+    for (std::size_t i = 4; i < L.size(); ++i) {
+        EXPECT_EQ(L[i].size(), 47u) << "row " << i << ": '" << L[i] << "'";
+        EXPECT_TRUE(std::regex_match(L[i], std::regex("( +[-0-9.e+]+){3}"))) << L[i];
+    }
+    expectEveryStepOnce(times(file), 0.005);
+}
+
+TEST(Probes, RestartAppendsWithoutRepeatingTimes)
+{
+    CaseDir dir("probeRestart");
+    writeProbeCase(dir, 0.02);
+    ASSERT_EQ(runSolver(dir.str(), "run1"), 0) << readFile(dir / "log.run1");
+    const std::string file = dir / "postProcessing/probes/0/p";
+    const std::string first = readFile(file);
+    expectEveryStepOnce(times(file), 0.02);
+
+    // Restart from an earlier written time: the rows after it are replaced.
+    setControl(dir, "startTime", 0.01, 0.03);
+    ASSERT_EQ(runSolver(dir.str(), "run2"), 0) << readFile(dir / "log.run2");
+    expectEveryStepOnce(times(file), 0.03);
+    const std::string second = readFile(file);
+    const std::size_t cut = first.find("\n" + std::string(11, ' ') + "0.01 ");
+    ASSERT_NE(cut, std::string::npos) << first;
+    EXPECT_EQ(second.substr(0, cut), first.substr(0, cut)) << "rows before the restart time changed";
+    EXPECT_EQ(std::count(second.begin(), second.end(), '#'), std::count(first.begin(), first.end(), '#'))
+        << "header written twice";
+
+    // Restart from the latest time: its row is not repeated.
+    setControl(dir, "latestTime", 0, 0.04);
+    ASSERT_EQ(runSolver(dir.str(), "run3"), 0) << readFile(dir / "log.run3");
+    expectEveryStepOnce(times(file), 0.04);
+    EXPECT_FALSE(fs::exists(dir / "postProcessing/probes/0.01")) << "a restart opened a new file";
+    EXPECT_FALSE(fs::exists(dir / "postProcessing/probes/0.03"));
+}
+
+TEST(Probes, ConfigurationErrors)
+{
+    CaseDir dir("probeErrors");
+    CaseSpec s;
+    writeCase(dir.str(), s);
+    auto expectError = [&](const std::string& functions, const std::string& what) {
+        s.functions = functions;
+        writeFile(dir / "system/controlDict", controlDictText(s));
+        try {
+            QuietCout quiet;
+            InProcessRun run(dir.str());
+            ADD_FAILURE() << "no error, expected " << what;
+        } catch (const mps::FoamError& e) {
+            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+        }
+    };
+    expectError("probes { type probes; fields (U); probeLocations ((0 0 0)); }", "only the field p can be probed");
+    expectError("probes { type probes; probeLocations (); }", "give at least one location");
+    expectError("probes { type probes; }", "Keyword 'probeLocations' is undefined");
+    expectError("probes { type probes; radius -1; probeLocations ((0 0 0)); }", "radius (× l0) must be > 0");
+}
