@@ -38,6 +38,17 @@ protected:
     // Iterates to relative residual `target`; returns iterations (0 for direct).
     virtual int iterate(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double target) = 0;
 
+    // One Eigen iterative solve from the guess in x; returns the iterations.
+    template<class EigenSolver>
+    int iterateWith(EigenSolver& s, const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double target)
+    {
+        s.setTolerance(target);
+        s.setMaxIterations(maxIter_);
+        s.compute(A);
+        x = s.solveWithGuess(b, x);
+        return static_cast<int>(s.iterations());
+    }
+
     double tolerance_, relTol_;
     int maxIter_;
 

@@ -18,21 +18,11 @@ public:
 protected:
     int iterate(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double target) override
     {
-        if (preconditioner_ == "incompleteLUT") return run(ilu_, A, b, x, target);
-        return run(diag_, A, b, x, target);
+        if (preconditioner_ == "incompleteLUT") return iterateWith(ilu_, A, b, x, target);
+        return iterateWith(diag_, A, b, x, target);
     }
 
 private:
-    template<class Solver>
-    int run(Solver& s, const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double target)
-    {
-        s.setTolerance(target);
-        s.setMaxIterations(maxIter_);
-        s.compute(A);
-        x = s.solveWithGuess(b, x);
-        return static_cast<int>(s.iterations());
-    }
-
     std::string preconditioner_;
     Eigen::BiCGSTAB<SparseMatrix, Eigen::DiagonalPreconditioner<double>> diag_;
     Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>> ilu_;

@@ -19,22 +19,12 @@ public:
 protected:
     int iterate(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double target) override
     {
-        if (preconditioner_ == "incompleteCholesky") return run(ic_, A, b, x, target);
-        if (preconditioner_ == "none") return run(plain_, A, b, x, target);
-        return run(diag_, A, b, x, target);
+        if (preconditioner_ == "incompleteCholesky") return iterateWith(ic_, A, b, x, target);
+        if (preconditioner_ == "none") return iterateWith(plain_, A, b, x, target);
+        return iterateWith(diag_, A, b, x, target);
     }
 
 private:
-    template<class Solver>
-    int run(Solver& s, const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double target)
-    {
-        s.setTolerance(target);
-        s.setMaxIterations(maxIter_);
-        s.compute(A);
-        x = s.solveWithGuess(b, x);
-        return static_cast<int>(s.iterations());
-    }
-
     std::string preconditioner_;
     Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::DiagonalPreconditioner<double>> diag_;
     Eigen::ConjugateGradient<SparseMatrix, Eigen::Lower | Eigen::Upper, Eigen::IdentityPreconditioner> plain_;
