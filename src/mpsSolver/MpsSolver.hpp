@@ -113,7 +113,7 @@ private:
     MpsFields f_;
     std::vector<double> x0_, y0_;        // rest positions of wall and dummy particles
     std::vector<int> dummyWall_;         // nearest wall particle of each dummy
-    std::vector<double> ustar_, vstar_, lapU_, lapV_, gx_, gy_, du_, dv_, b_;
+    std::vector<double> lapU_, lapV_, gx_, gy_, du_, dv_, b_;
     std::vector<int> group_, queue_;
     SparseMatrix A_;
     Eigen::VectorXd rhs_, sol_;

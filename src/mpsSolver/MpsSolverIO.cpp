@@ -78,8 +78,6 @@ void MpsSolver::readStartTime()
     f_.surface.assign(nu, 0);
     f_.surfaceVector.assign(nu, 0);
     f_.gradientLimit = settings_.dummyPressure ? P.size() : nu;
-    ustar_.assign(nf, 0);
-    vstar_.assign(nf, 0);
     lapU_.assign(nf, 0);
     lapV_.assign(nf, 0);
     gx_.assign(nf, 0);

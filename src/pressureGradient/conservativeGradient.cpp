@@ -20,21 +20,12 @@ public:
     void gradient(const MpsFields& f, const std::vector<double>& p, std::vector<double>& gx,
                   std::vector<double>& gy) const override
     {
-        const Particles& P = f.particles;
-        const double re2 = re_ * re_, c = dimension / n0_, rmin2 = std::pow(kernelGuardFraction * re_, 2);
-        const double floor = clamp_ ? 0.0 : -1e300;
+        const double c = dimension / n0_, floor = clamp_ ? 0.0 : -1e300;
 #pragma omp parallel for schedule(static)
-        for (std::size_t i = 0; i < P.nFluid; ++i) {
-            double sx = 0, sy = 0, pi = std::max(p[i], floor);
-            for (const int* it = f.neighbours.begin(i); it != f.neighbours.end(i); ++it) {
-                if (static_cast<std::size_t>(*it) >= f.gradientLimit) break;  // rows are sorted by index
-                double dx = P.x[*it] - P.x[i], dy = P.y[*it] - P.y[i];
-                double r2 = dx * dx + dy * dy;
-                if (r2 >= re2 || r2 < rmin2) continue;
-                double k = (std::max(p[*it], floor) + pi) / r2 * weight(std::sqrt(r2), re_);
-                sx += k * dx;
-                sy += k * dy;
-            }
+        for (std::size_t i = 0; i < f.particles.nFluid; ++i) {
+            const double pi = std::max(p[i], floor);
+            double sx, sy;
+            pairSum(f, i, re_, [&](std::size_t j) { return std::max(p[j], floor) + pi; }, sx, sy);
             gx[i] = c * sx;
             gy[i] = c * sy;
         }

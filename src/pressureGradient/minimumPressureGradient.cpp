@@ -19,7 +19,7 @@ public:
                   std::vector<double>& gy) const override
     {
         const Particles& P = f.particles;
-        const double re2 = re_ * re_, c = dimension / n0_, rmin2 = std::pow(kernelGuardFraction * re_, 2);
+        const double re2 = re_ * re_, c = dimension / n0_;
         const double floor = clamp_ ? 0.0 : -1e300;
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < P.nFluid; ++i) {
@@ -29,16 +29,8 @@ public:
                 double dx = P.x[*it] - P.x[i], dy = P.y[*it] - P.y[i];
                 if (dx * dx + dy * dy < re2) pmin = std::min(pmin, std::max(p[*it], floor));
             }
-            double sx = 0, sy = 0;
-            for (const int* it = f.neighbours.begin(i); it != f.neighbours.end(i); ++it) {
-                if (static_cast<std::size_t>(*it) >= f.gradientLimit) break;  // rows are sorted by index
-                double dx = P.x[*it] - P.x[i], dy = P.y[*it] - P.y[i];
-                double r2 = dx * dx + dy * dy;
-                if (r2 >= re2 || r2 < rmin2) continue;
-                double k = (std::max(p[*it], floor) - pmin) / r2 * weight(std::sqrt(r2), re_);
-                sx += k * dx;
-                sy += k * dy;
-            }
+            double sx, sy;
+            pairSum(f, i, re_, [&](std::size_t j) { return std::max(p[j], floor) - pmin; }, sx, sy);
             gx[i] = c * sx;
             gy[i] = c * sy;
         }

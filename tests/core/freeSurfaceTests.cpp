@@ -85,7 +85,9 @@ TEST(SurfaceVector, NoFluidNextToWallOrBottomIsSurface)
     for (std::size_t i = 0; i < P.nFluid; ++i) {
         bool nearWall = P.x[i] < 1.5 * l0 || P.x[i] > width - 1.5 * l0 || P.y[i] < 1.5 * l0;
         bool top = P.y[i] > depth - 0.5 * l0;
-        if (nearWall && !top) EXPECT_FALSE(f.surface[i]) << "particle at (" << P.x[i] << ", " << P.y[i] << ")";
+        if (nearWall && !top) {
+            EXPECT_FALSE(f.surface[i]) << "particle at (" << P.x[i] << ", " << P.y[i] << ")";
+        }
     }
 }
 
@@ -99,7 +101,9 @@ TEST(SurfaceVector, FlatSurfaceHasTheLatticeMagnitude)
     model("surfaceVector", p)->detect(f);
     const Particles& P = f.particles;
     for (std::size_t i = 0; i < P.nFluid; ++i)
-        if (P.y[i] > depth - 0.5 * l0 && P.x[i] > 0.1 && P.x[i] < 0.2) EXPECT_NEAR(f.surfaceVector[i], 0.561, 0.002);
+        if (P.y[i] > depth - 0.5 * l0 && P.x[i] > 0.1 && P.x[i] < 0.2) {
+            EXPECT_NEAR(f.surfaceVector[i], 0.561, 0.002);
+        }
 }
 
 TEST(SurfaceVector, FlagsFewerInteriorParticlesThanNumberDensityOnADisorderedBlock)
