@@ -8,6 +8,13 @@
 // dry wall particles above the waterline fill in F (|F| ≈ 0.1-0.3) and the
 // surface particle there is missed. With `dryWalls exclude` (default) a wall
 // particle counts in F only when wet: its own n* reaches wetBound n0 (0.97).
+//
+// Wall particles themselves (`wallParticles numberDensity`, default) are
+// surface when n* < upperBound n0, the number-density rule: their dummies
+// fill in F from outside the tank, so |F| says nothing of how wet a wall
+// particle is. Under the surface-vector rule a roof particle touched by one
+// arriving fluid particle became a weakly tied PPE unknown whose pressure grew
+// sevenfold per step at a roof impact (DSME tank, l0 = 0.004, t = 4.77 s).
 
 #include "FreeSurfaceModel.hpp"
 #include "mpsOperators/Operators.hpp"
@@ -29,7 +36,9 @@ public:
                                                     "upperBound must be in (0, 2]")),
           wet_(coeffs.getCheckedOrDefault<double>("wetBound", 0.97, [](const double& v) { return v > 0 && v <= 1; },
                                                   "wetBound must be in (0, 1]")),
-          excludeDry_(coeffs.getWordOf("dryWalls", {"exclude", "include"}, "exclude") == "exclude")
+          excludeDry_(coeffs.getWordOf("dryWalls", {"exclude", "include"}, "exclude") == "exclude"),
+          wallsByDensity_(coeffs.getWordOf("wallParticles", {"numberDensity", "surfaceVector"}, "numberDensity") ==
+                          "numberDensity")
     {
         if (lower_ >= upper_) coeffs.failValue("lowerBound", "lowerBound must be below upperBound");
     }
@@ -57,18 +66,22 @@ public:
             double F = c * std::sqrt(fx * fx + fy * fy);
             f.surfaceVector[i] = F;
             double ratio = f.n[i] / n0_;
-            f.surface[i] = ratio <= lower_ || (ratio < upper_ && F > alpha_);
+            if (wallsByDensity_ && P.type[i] == wall)
+                f.surface[i] = ratio < upper_;
+            else
+                f.surface[i] = ratio <= lower_ || (ratio < upper_ && F > alpha_);
         }
     }
     std::string describe() const override
     {
         return "surfaceVector (eq. 15-16), alpha " + std::to_string(alpha_) + ", bounds " + std::to_string(lower_) +
-               " " + std::to_string(upper_) + (excludeDry_ ? ", dry walls excluded from F" : "");
+               " " + std::to_string(upper_) + (excludeDry_ ? ", dry walls excluded from F" : "") +
+               (wallsByDensity_ ? ", wall particles by number density" : "");
     }
 
 private:
     double n0_, re_, alpha_, lower_, upper_, wet_;
-    bool excludeDry_;
+    bool excludeDry_, wallsByDensity_;
 };
 
 MPS_ADD_TO_RUN_TIME_SELECTION_TABLE(FreeSurfaceModel, SurfaceVectorSurface, surfaceVector)

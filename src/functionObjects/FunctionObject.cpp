@@ -2,6 +2,7 @@
 #include "caseIO/Time.hpp"
 #include "caseIO/TimeFolders.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -10,7 +11,48 @@ namespace fs = std::filesystem;
 
 namespace mps {
 
-FunctionObject::FunctionObject(const std::string& name, const Time& time) : name_(name), time_(time) {}
+FunctionObject::FunctionObject(const std::string& name, const Dictionary& dict, const Time& time)
+    : name_(name), time_(time)
+{
+    // adjustableRunTime is accepted so OpenFOAM dictionaries run, but a
+    // function object never shortens a step: it samples the first step at or
+    // after each interval, like runTime.
+    std::string wc = dict.getWordOf("writeControl", {"timeStep", "writeTime", "outputTime", "runTime", "adjustableRunTime"},
+                                    "timeStep");
+    control_ = wc == "timeStep"                       ? Control::timeStep
+             : wc == "writeTime" || wc == "outputTime" ? Control::writeTime
+                                                       : Control::runTime;
+    interval_ = dict.getCheckedOrDefault<double>("writeInterval", 1, [](const double& v) { return v > 0; },
+                                                 "writeInterval must be > 0");
+    if (control_ == Control::timeStep && interval_ != std::floor(interval_))
+        dict.failValue("writeInterval", "with writeControl timeStep it is a number of steps (an integer)");
+}
+
+bool FunctionObject::due()
+{
+    if (!started_) {  // the start time is always sampled
+        started_ = true;
+        if (control_ == Control::runTime)
+            lastIndex_ = static_cast<long>(std::floor((time_.value() - time_.beginTime()) / interval_ + 1e-9));
+        return true;
+    }
+    switch (control_) {
+    case Control::timeStep: return time_.timeIndex() % static_cast<long>(interval_) == 0;
+    case Control::writeTime: return time_.writeTime();
+    case Control::runTime: {
+        long k = static_cast<long>(std::floor((time_.value() - time_.beginTime()) / interval_ + 1e-9));
+        if (k <= lastIndex_) return false;
+        lastIndex_ = k;
+        return true;
+    }
+    }
+    return false;
+}
+
+void FunctionObject::execute()
+{
+    if (due()) sample();
+}
 
 std::vector<std::unique_ptr<FunctionObject>> FunctionObject::New(const Dictionary& controlDict, const MpsSolver& solver,
                                                                  const Time& time)

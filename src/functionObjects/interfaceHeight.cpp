@@ -33,7 +33,7 @@ double interfaceElevation(const MpsFields& f, const MotionModel& m, const RigidM
 class InterfaceHeight : public FunctionObject {
 public:
     InterfaceHeight(const std::string& name, const Dictionary& dict, const MpsSolver& solver, const Time& time)
-        : FunctionObject(name, time), solver_(solver), locations_(dict.get<std::vector<Vector>>("locations")),
+        : FunctionObject(name, dict, time), solver_(solver), locations_(dict.get<std::vector<Vector>>("locations")),
           minDensity_(dict.getCheckedOrDefault<double>("minDensity", 0.5, [](const double& v) { return v >= 0 && v < 1; },
                                                        "minDensity must be in [0, 1)"))
     {
@@ -47,7 +47,7 @@ public:
         }
         os_ << std::setprecision(8);
     }
-    void execute() override
+    void sample() override
     {
         const MotionModel& m = solver_.motion();
         const RigidMotion state = m.at(time_.value());

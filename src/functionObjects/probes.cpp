@@ -38,7 +38,7 @@ double probePressure(const Particles& P, double x, double y, double radius)
 class Probes : public FunctionObject {
 public:
     Probes(const std::string& name, const Dictionary& dict, const MpsSolver& solver, const Time& time)
-        : FunctionObject(name, time), solver_(solver), locations_(dict.get<std::vector<Vector>>("probeLocations")),
+        : FunctionObject(name, dict, time), solver_(solver), locations_(dict.get<std::vector<Vector>>("probeLocations")),
           radius_(solver.parameters().l0 *
                   dict.getCheckedOrDefault<double>("radius", 2.1, [](const double& v) { return v > 0; }, "radius (× l0) must be > 0")),
           precision_(time.writePrecision()), width_(precision_ + 7)
@@ -50,7 +50,7 @@ public:
         if (openOutput(os_, "p")) writeHeader();
         os_ << std::setprecision(precision_);
     }
-    void execute() override
+    void sample() override
     {
         const MotionModel& m = solver_.motion();
         RigidMotion state = m.at(time_.value());

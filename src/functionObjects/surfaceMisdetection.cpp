@@ -41,7 +41,7 @@ bool surroundedAllRound(const Particles& P, const NeighbourList& nl, std::size_t
 class SurfaceMisdetection : public FunctionObject {
 public:
     SurfaceMisdetection(const std::string& name, const Dictionary& dict, const MpsSolver& solver, const Time& time)
-        : FunctionObject(name, time), solver_(solver),
+        : FunctionObject(name, dict, time), solver_(solver),
           depth_(dict.getCheckedOrDefault<double>("depth", 3.0, [](const double& v) { return v >= 1; },
                                                   "depth (× l0) must be >= 1")),
           sectors_(dict.getCheckedOrDefault<int>("sectors", 8, [](const int& v) { return v >= 3 && v <= 32; },
@@ -53,7 +53,7 @@ public:
                 << "# (a particle at distance [" << depth_ << ", " << depth_ + 1 << ") l0 in each of " << sectors_
                 << " sectors)\n# Time flagged interior fraction\n";
     }
-    void execute() override
+    void sample() override
     {
         const MpsFields& f = solver_.fields();
         const double l0 = solver_.parameters().l0;

@@ -18,7 +18,7 @@ namespace mps {
 class SurgeFront : public FunctionObject {
 public:
     SurgeFront(const std::string& name, const Dictionary& dict, const MpsSolver& solver, const Time& time)
-        : FunctionObject(name, time), solver_(solver),
+        : FunctionObject(name, dict, time), solver_(solver),
           origin_(dict.getOrDefault<double>("origin", 0.0)),
           length_(dict.getCheckedOrDefault<double>("length", 0.0, [](const double& v) { return v >= 0; }, "length must be >= 0"))
     {
@@ -27,7 +27,7 @@ public:
                 << (length_ > 0 ? " Z T" : "") << '\n';
         os_ << std::setprecision(8);
     }
-    void execute() override
+    void sample() override
     {
         double x = surgeFrontPosition(solver_.fields(), solver_.parameters().reNumberDensity);
         os_ << time_.timeName() << ' ' << x;

@@ -66,13 +66,18 @@ std::string caseName(const std::string& caseDir)
 class VtkWrite : public FunctionObject {
 public:
     VtkWrite(const std::string& name, const Dictionary& dict, const MpsSolver& solver, const Time& time)
-        : FunctionObject(name, time), solver_(solver), options_(readOptions(dict, time)),
+        : FunctionObject(name, dict, time), solver_(solver), options_(readOptions(dict, time)),
           dir_(fs::path(time.caseDir()) / "VTK"), base_(caseName(time.caseDir())),
           pvd_((dir_ / (base_ + ".pvd")).string())
     {
+        // The frames are the time folders, so that a frame and a restart time are the same state.
+        const std::string wc = dict.getOrDefault<std::string>("writeControl", "writeTime");
+        if (wc != "writeTime" && wc != "outputTime")
+            dict.failValue("writeControl", "vtkWrite writes with the time folders: set writeControl writeTime "
+                                           "or leave it out, and choose the times with controlDict's writeInterval");
         continueSeries();
     }
-    void execute() override {}
+    void sample() override {}
     void write(const Particles& P, const std::vector<char>& surface, double t) override
     {
         const auto start = std::chrono::steady_clock::now();

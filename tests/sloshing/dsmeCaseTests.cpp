@@ -129,3 +129,32 @@ TEST(DsmeCase, AllrunSmokeRunsTheThreeMethods)
                             "particles_t0.5.png", "misdetection.png"})
         EXPECT_TRUE(fs::exists(dir / (std::string("results/") + png))) << png << " (t = 7.6 s not reached: nearest, 0.5)";
 }
+
+TEST(DsmeCase, AllrunOptionsAndErrors)
+{
+    // One method with the printed eq. 9 (relaxation 1), set in the cloned case only.
+    CaseDir dir("dsmeOptions");
+    copyTutorial(dir, true);
+    const std::string run = "cd '" + dir.str() + "' && " + env();
+    ASSERT_EQ(std::system((run + "./Allrun -smoke -endTime 0.02 -methods traditional -relaxation 1 -noPlots"
+                                 " > log.Allrun 2>&1").c_str()), 0)
+        << readFile(dir / "log.Allrun");
+    EXPECT_TRUE(fs::exists(dir / "traditional/0.02"));
+    EXPECT_FALSE(fs::exists(dir / "MPS-MST")) << "only the chosen method runs";
+    EXPECT_EQ(mps::Dictionary::readFile(dir / "traditional/system/mpsSchemes")
+                  .subDict("numberDensityCoeffs").get<double>("relaxation"), 1.0);
+    EXPECT_EQ(mps::Dictionary::readFile(dir / "system/mpsSchemes").subDict("numberDensityCoeffs").get<double>("relaxation"),
+              0.2) << "the tutorial itself is not edited";
+
+    auto fails = [&](const std::string& cmd, const std::string& what) {
+        const int status = std::system((cmd + " > log.err 2>&1").c_str());
+        const std::string log = readFile(dir / "log.err");
+        EXPECT_NE(status, 0) << cmd;
+        EXPECT_NE(log.find(what), std::string::npos) << log;
+    };
+    fails(run + "./Allrun -methods MPS-FOO", "unknown method 'MPS-FOO' (choose from: traditional MPS-MST MPS-MST-MFS)");
+    fails(run + "./Allrun -smoke -methods traditional", "case traditional exists from an earlier run; run ./Allclean first");
+    fails(run + "./Allrun -bogus", "unknown option '-bogus'");
+    // A copy outside the project tree, without the environment of etc/bashrc.
+    fails("cd '" + dir.str() + "' && env -u MPS_PROJECT_DIR ./Allrun -smoke", "source its etc/bashrc first");
+}

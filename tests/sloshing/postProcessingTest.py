@@ -59,6 +59,19 @@ def test_index():
     check(inside["index"] < 0.03, "noise within the impacts only: index {:.4f} < 0.03".format(inside["index"]))
 
 
+def test_whole_period_index():
+    # Over whole periods the smooth impact (σ = 0.04 s) passes a 50 f low-pass
+    # untouched; 200 Pa of 60 Hz ringing is measured everywhere alike.
+    t, p = synthetic()
+    clean = mpsPost.p3_measures(t, p, fc_factor=50, impact_window=False)
+    check(clean["index"] < 0.01, "smooth signal, whole periods, fc 50 f: index {:.4f} < 0.01".format(clean["index"]))
+    t, p = synthetic(noise_amp=200.0, noise_hz=300.0)
+    noisy = mpsPost.p3_measures(t, p, fc_factor=50, impact_window=False)
+    expected = 200 / math.sqrt(2) / (sum(clean["lpPeaks"]) / len(clean["lpPeaks"]))
+    check(abs(noisy["index"] - expected) < 0.1 * expected,
+          "300 Hz ringing, whole periods: index {:.4f} ~ {:.4f}".format(noisy["index"], expected))
+
+
 def test_low_pass_gain():
     fc = 5.0
     for f, lo, hi in ((0.5, 0.98, 1.01), (fc, 0.65, 0.76), (40.0, 0.0, 0.02)):
@@ -98,6 +111,7 @@ def test_files():
 
 if __name__ == "__main__":
     test_index()
+    test_whole_period_index()
     test_low_pass_gain()
     test_files()
     print("all post-processing checks passed")

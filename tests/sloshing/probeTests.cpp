@@ -63,11 +63,15 @@ TEST(ProbeSampling, DrySensorReadsZero)
 
 TEST(Probes, HydrostaticTankReadsRhoGDepth)
 {
-    // Resting water 0.3 m deep (top particle centre y = 0.3, where p = 0 is
-    // imposed) in a 0.4 m open tank, l0 = 0.01, MPS-MST-MFS; probes on both
-    // side-wall lines, on the bottom line and inside, at depths of 0.15 m and
-    // more (5 % of a shallower reading is below the resolution of l0 = 1 cm of
-    // water). The reading averaged over 0.2-1 s is compared with ρ g (0.3 - y).
+    // Resting water in a 0.4 m open tank, l0 = 0.01, MPS-MST-MFS, top particle
+    // centres at y = 0.3. A particle stands for an l0 x l0 square, so the water
+    // ends at 0.305, the height the gauges read (interfaceHeightTests) and the
+    // hydrostatic test uses. Probes on both side-wall lines, on the bottom line
+    // and inside, at depths of 0.15 m and more (a few per cent of a shallower
+    // reading is below the resolution of l0 = 1 cm of water). The reading
+    // averaged over 0.2-1 s is compared with ρ g (0.305 - y): measured +0.2 %
+    // inside, +1 to +3 % on the walls (docs/sloshing.md), asserted within the
+    // issue's 5 %.
     CaseDir dir("hydrostaticProbes");
     CaseSpec s;
     s.l0 = 0.01;
@@ -95,10 +99,13 @@ TEST(Probes, HydrostaticTankReadsRhoGDepth)
                 sum += r[k + 1];
                 ++n;
             }
-        const double expected = 1000 * 9.81 * (0.3 - pts[k].second), mean = sum / n;
+        const double surface = s.depth + 0.5 * s.l0;
+        const double expected = 1000 * 9.81 * (surface - pts[k].second), mean = sum / n;
         std::printf("probe %zu (%g, %g): mean %.1f Pa, rho g depth %.1f Pa (%+.1f %%)\n", k, pts[k].first,
                     pts[k].second, mean, expected, 100 * (mean / expected - 1));
         EXPECT_NEAR(mean, expected, 0.05 * expected) << "probe " << k << " at (" << pts[k].first << ", " << pts[k].second << ")";
+        const bool inside = pts[k].first > 0 && pts[k].first < s.width && pts[k].second > 0;
+        if (inside) EXPECT_NEAR(mean, expected, 0.01 * expected) << "interior probe " << k;
     }
 }
 
@@ -192,6 +199,33 @@ TEST(Probes, RestartAppendsWithoutRepeatingTimes)
     EXPECT_FALSE(fs::exists(dir / "postProcessing/probes/0.03"));
 }
 
+TEST(Probes, WriteControlChoosesTheSampledSteps)
+{
+    // Fixed 1 ms steps to 0.03 s, time folders every 10 steps.
+    auto sampled = [](const std::string& tag, const std::string& control) {
+        CaseDir dir("probeWriteControl_" + tag);
+        CaseSpec s;
+        s.endTime = 0.03;
+        s.writeInterval = 10;
+        s.functions = "probes { type probes; fields (p); probeLocations ((0 0.05 0)); " + control + " }\n";
+        writeCase(dir.str(), s);
+        EXPECT_EQ(runSolver(dir.str()), 0) << readFile(dir / "log.mpsSloshingFoam");
+        return times(dir / "postProcessing/probes/0/p");
+    };
+    auto expectTimes = [](const std::vector<double>& t, const std::vector<double>& want, const std::string& what) {
+        ASSERT_EQ(t.size(), want.size()) << what;
+        for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(t[i], want[i], 1e-9) << what << " row " << i;
+    };
+    expectTimes(sampled("step4", "writeControl timeStep; writeInterval 4;"),
+                {0, 0.004, 0.008, 0.012, 0.016, 0.020, 0.024, 0.028}, "timeStep 4");
+    expectTimes(sampled("writeTime", "writeControl writeTime;"), {0, 0.01, 0.02, 0.03}, "writeTime");
+    // 7.5 ms intervals on 1 ms steps: the first step at or after each multiple.
+    expectTimes(sampled("runTime", "writeControl runTime; writeInterval 0.0075;"), {0, 0.008, 0.015, 0.023, 0.030},
+                "runTime 0.0075");
+    expectTimes(sampled("adjustable", "writeControl adjustableRunTime; writeInterval 0.0075;"),
+                {0, 0.008, 0.015, 0.023, 0.030}, "adjustableRunTime 0.0075");
+}
+
 TEST(Probes, ConfigurationErrors)
 {
     CaseDir dir("probeErrors");
@@ -212,4 +246,10 @@ TEST(Probes, ConfigurationErrors)
     expectError("probes { type probes; probeLocations (); }", "give at least one location");
     expectError("probes { type probes; }", "Keyword 'probeLocations' is undefined");
     expectError("probes { type probes; radius -1; probeLocations ((0 0 0)); }", "radius (× l0) must be > 0");
+    expectError("probes { type probes; probeLocations ((0 0 0)); writeControl clockTime; }", "writeControl");
+    expectError("probes { type probes; probeLocations ((0 0 0)); writeInterval 2.5; }",
+                "with writeControl timeStep it is a number of steps");
+    expectError("probes { type probes; probeLocations ((0 0 0)); writeControl runTime; writeInterval 0; }",
+                "writeInterval must be > 0");
+    expectError("vtk { type vtkWrite; writeControl timeStep; }", "vtkWrite writes with the time folders");
 }

@@ -152,8 +152,9 @@ def periods(t_end, t0=0.0):
     return out
 
 
-def p3_measures(times, p3, fc_factor=CUTOFF_FACTOR):
-    """Impact peaks and the spurious-oscillation index of a P3 history."""
+def p3_measures(times, p3, fc_factor=CUTOFF_FACTOR, impact_window=True):
+    """Impact peaks and the spurious-oscillation index of a P3 history;
+    impact_window=False takes the RMS over whole periods, impacts included."""
     fc = fc_factor * OMEGA / (2 * math.pi)
     t, v, lp = low_pass(times, p3, fc)
     res = {"peaks": [], "peakTimes": [], "lpPeaks": [], "index": None, "fc": fc}
@@ -171,7 +172,7 @@ def p3_measures(times, p3, fc_factor=CUTOFF_FACTOR):
         res["lpPeaks"].append(lp[smooth])
         lo, hi = t[smooth] - IMPACT_BEFORE * PERIOD, t[smooth] + IMPACT_AFTER * PERIOD
         for i in idx:
-            if not lo <= t[i] <= hi:
+            if not (impact_window and lo <= t[i] <= hi):
                 quiet2 += (v[i] - lp[i]) ** 2
                 nquiet += 1
     mean_lp = sum(res["lpPeaks"]) / len(res["lpPeaks"]) if res["lpPeaks"] else 0.0
