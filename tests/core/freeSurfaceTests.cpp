@@ -133,3 +133,45 @@ TEST(SurfaceVector, FlagsFewerInteriorParticlesThanNumberDensityOnADisorderedBlo
     EXPECT_GT(nd, 10);
     EXPECT_EQ(sv, 0);
 }
+
+TEST(SurfaceVector, WallParticlesAreJudgedByNumberDensity)
+{
+    // A wall particle's dummies fill in F from outside the tank, so the
+    // detector (wallParticles numberDensity, the default) flags a wall particle
+    // when n* < upperBound n0, exactly as the number-density model with
+    // beta = upperBound does: the side walls under water are not surface, the
+    // dry walls above it and those at the waterline are.
+    MpsParameters p = mpsTest::parameters(l0);
+    MpsFields f;
+    f.particles = mpsTest::restingBlock(l0, width, depth, height);
+    mpsTest::prepare(f, p);
+    model("numberDensity", p)->detect(f);
+    const std::vector<char> byDensity = f.surface;
+    model("surfaceVector", p)->detect(f);
+    const Particles& P = f.particles;
+    int wet = 0, dry = 0;
+    for (std::size_t i = P.nFluid; i < P.nUnknowns(); ++i) {
+        ASSERT_EQ(P.type[i], wall);
+        EXPECT_EQ(f.surface[i], byDensity[i]) << "wall particle at (" << P.x[i] << ", " << P.y[i] << ")";
+        const bool side = P.x[i] < 0.5 * l0 || P.x[i] > width - 0.5 * l0;
+        if (side && P.y[i] < depth - 3 * l0) wet += !f.surface[i];
+        if (side && P.y[i] > depth + 3 * l0) dry += f.surface[i];
+        if (side && P.y[i] < depth - 3 * l0) {
+            EXPECT_FALSE(f.surface[i]) << "submerged wall particle at y = " << P.y[i];
+        }
+        if (side && P.y[i] > depth + 3 * l0) {
+            EXPECT_TRUE(f.surface[i]) << "dry wall particle at y = " << P.y[i];
+        }
+    }
+    EXPECT_GT(wet, 20);
+    EXPECT_GE(dry, 14);  // 7 rows above y = depth + 3 l0 on each side
+
+    // The paper's literal rule for every particle stays selectable.
+    Dictionary d = Dictionary::readString("freeSurfaceModel surfaceVector;\n"
+                                          "surfaceVectorCoeffs { wallParticles surfaceVector; }",
+                                          "system/mpsSchemes");
+    FreeSurfaceModel::New(d, p)->detect(f);
+    int differ = 0;
+    for (std::size_t i = P.nFluid; i < P.nUnknowns(); ++i) differ += f.surface[i] != byDensity[i];
+    EXPECT_GT(differ, 0) << "wallParticles surfaceVector applies |F| to wall particles";
+}

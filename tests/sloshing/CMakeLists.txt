@@ -1,6 +1,7 @@
 # Sloshing tests: tank-motion laws and the moving tank, pressure probes, wave
 # gauges, free-surface misdetection, and the DSME tutorial (set-up, particle
-# counts, post-processing measures, the Allrun smoke run).
+# counts, post-processing measures, the Allrun smoke run), and a roof impact
+# that must stay stable.
 
 function(mps_sloshing_test name)
   add_executable(sloshing_${name} ${name}.cpp)
@@ -20,8 +21,10 @@ mps_sloshing_test(probeTests)
 mps_sloshing_test(interfaceHeightTests)
 mps_sloshing_test(misdetectionTests)
 mps_sloshing_test(dsmeCaseTests)
+mps_sloshing_test(roofImpactTests)
 
 # Convenience target: cmake --build <dir> --target sloshingTests
 add_custom_target(sloshingTests DEPENDS
   sloshing_motionLawTests sloshing_tankMotionTests sloshing_probeTests
-  sloshing_interfaceHeightTests sloshing_misdetectionTests sloshing_dsmeCaseTests)
+  sloshing_interfaceHeightTests sloshing_misdetectionTests sloshing_dsmeCaseTests
+  sloshing_roofImpactTests)

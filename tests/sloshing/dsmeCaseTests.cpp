@@ -139,7 +139,8 @@ TEST(DsmeCase, AllrunOptionsAndErrors)
     ASSERT_EQ(std::system((run + "./Allrun -smoke -endTime 0.02 -methods traditional -relaxation 1 -noPlots"
                                  " > log.Allrun 2>&1").c_str()), 0)
         << readFile(dir / "log.Allrun");
-    EXPECT_TRUE(fs::exists(dir / "traditional/0.02"));
+    EXPECT_NE(readFile(dir / "results/summary.csv").find("traditional,numberDensity,numberDensity,completed,"),
+              std::string::npos) << readFile(dir / "results/summary.csv");
     EXPECT_FALSE(fs::exists(dir / "MPS-MST")) << "only the chosen method runs";
     EXPECT_EQ(mps::Dictionary::readFile(dir / "traditional/system/mpsSchemes")
                   .subDict("numberDensityCoeffs").get<double>("relaxation"), 1.0);
@@ -153,7 +154,7 @@ TEST(DsmeCase, AllrunOptionsAndErrors)
         EXPECT_NE(log.find(what), std::string::npos) << log;
     };
     fails(run + "./Allrun -methods MPS-FOO", "unknown method 'MPS-FOO' (choose from: traditional MPS-MST MPS-MST-MFS)");
-    fails(run + "./Allrun -smoke -methods traditional", "case traditional exists from an earlier run; run ./Allclean first");
+    fails(run + "./Allrun -smoke -methods traditional", "case base exists from an earlier run; run ./Allclean first");
     fails(run + "./Allrun -bogus", "unknown option '-bogus'");
     // A copy outside the project tree, without the environment of etc/bashrc.
     fails("cd '" + dir.str() + "' && env -u MPS_PROJECT_DIR ./Allrun -smoke", "source its etc/bashrc first");
