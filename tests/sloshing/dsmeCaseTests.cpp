@@ -156,6 +156,9 @@ TEST(DsmeCase, AllrunOptionsAndErrors)
     fails(run + "./Allrun -methods MPS-FOO", "unknown method 'MPS-FOO' (choose from: traditional MPS-MST MPS-MST-MFS)");
     fails(run + "./Allrun -smoke -methods traditional", "case base exists from an earlier run; run ./Allclean first");
     fails(run + "./Allrun -bogus", "unknown option '-bogus'");
+    // -help works from any directory.
+    ASSERT_EQ(std::system(("cd / && " + env() + "'" + dir.str() + "/Allrun' -help > '" + dir.str() + "/log.help' 2>&1").c_str()), 0);
+    EXPECT_NE(readFile(dir / "log.help").find("-methods \"M ...\""), std::string::npos) << readFile(dir / "log.help");
     // A copy outside the project tree, without the environment of etc/bashrc.
     fails("cd '" + dir.str() + "' && env -u MPS_PROJECT_DIR ./Allrun -smoke", "source its etc/bashrc first");
 }
