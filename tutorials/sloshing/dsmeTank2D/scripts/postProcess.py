@@ -12,6 +12,7 @@ docs/sloshing.md.
 import argparse
 import csv
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -38,14 +39,26 @@ def measure(case):
     times, cols = mpsPost.read_probes(case)
     p3 = mpsPost.p3_measures(times, cols[mpsPost.P3]) if cols else {"peaks": [], "lpPeaks": [], "index": None}
     mt, flagged, interior = mpsPost.misdetection(case)
-    return {"log": log, "times": times, "cols": cols, "p3": p3, "mis": (mt, flagged, interior)}
+    return {"log": log, "times": times, "cols": cols, "p3": p3, "mis": (mt, flagged, interior),
+            "models": case_models(case)}
+
+
+def case_models(case):
+    """(ppeSourceModel, freeSurfaceModel) as the case's system/mpsSchemes sets them."""
+    words = MODELS.get(os.path.basename(os.path.normpath(case)), ("?", "?"))
+    try:
+        text = re.sub(r"//[^\n]*", "", open(os.path.join(case, "system", "mpsSchemes")).read())
+    except OSError:
+        return words
+    found = [re.search(r"^\s*" + k + r"\s+(\w+)\s*;", text, re.M) for k in ("ppeSourceModel", "freeSurfaceModel")]
+    return tuple(m.group(1) if m else w for m, w in zip(found, words))
 
 
 def summary_rows(results):
     rows = []
     for name, r in results.items():
         log, p3, (_, flagged, interior) = r["log"], r["p3"], r["mis"]
-        src, fs = MODELS.get(name, ("?", "?"))
+        src, fs = r["models"]
         frac = sum(interior) / sum(flagged) if flagged and sum(flagged) else None
         rows.append({
             "method": name, "ppeSourceModel": src, "freeSurfaceModel": fs, "status": log["status"],
