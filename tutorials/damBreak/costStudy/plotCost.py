@@ -46,6 +46,7 @@ def main():
     for r in res:
         a.annotate("l0 = L/%s\n%d particles" % (r[0][1:], r[1]), (r[3], r[6]), fontsize=7)
     a.set_xscale("log")
+    a.set_ylim(0, 1.2 * max(r[6] for r in res))  # from zero: the spread is small next to the error itself
     a.set_xlabel("wall time (s), 2 cores")
     a.set_ylabel("surge front RMS error, Z, T <= 2.8")
     a.set_title("Dam break, MPS-MST-MFS: accuracy against cost")
@@ -53,6 +54,7 @@ def main():
     names = [r[0].replace("solver-", "").replace("-", "\n") for r in sol]
     b.bar(names, [1000 * r[3] / r[2] for r in sol], label="whole step")
     b.bar(names, [1000 * r[4] / r[2] for r in sol], label="PPE solve")
+    b.tick_params(axis="x", labelsize=8)
     b.set_ylabel("ms per step (l0 = L/40)")
     b.set_title("Pressure solvers")
     b.legend(fontsize=8)
