@@ -222,6 +222,22 @@ struct InProcessRun {
     }
 };
 
+// Expects setting up the case `dir` with `functions` as controlDict's
+// function objects to fail with an error that contains `what`.
+inline void expectFunctionObjectError(const std::string& dir, CaseSpec s, const std::string& functions,
+                                      const std::string& what)
+{
+    s.functions = functions;
+    writeFile(dir + "/system/controlDict", controlDictText(s));
+    try {
+        QuietCout quiet;
+        InProcessRun run(dir);
+        ADD_FAILURE() << "no error, expected " << what;
+    } catch (const mps::FoamError& e) {
+        EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+}
+
 // The solver executable on `dir`, output to dir/log.<tag>; returns its exit status.
 inline int runSolver(const std::string& dir, const std::string& tag = "mpsSloshingFoam")
 {

@@ -156,15 +156,7 @@ TEST(InterfaceHeight, ConfigurationErrors)
     CaseSpec s = stillTank();
     writeCase(dir.str(), s);
     auto expectError = [&](const std::string& functions, const std::string& what) {
-        s.functions = functions;
-        writeFile(dir / "system/controlDict", controlDictText(s));
-        try {
-            QuietCout quiet;
-            InProcessRun run(dir.str());
-            ADD_FAILURE() << "no error, expected " << what;
-        } catch (const mps::FoamError& e) {
-            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-        }
+        expectFunctionObjectError(dir.str(), s, functions, what);
     };
     expectError("g { type interfaceHeight; locations (); }", "give at least one location");
     expectError("g { type interfaceHeight; locations ((0.1 0 0)); minDensity 1.5; }", "minDensity must be in [0, 1)");

@@ -232,15 +232,7 @@ TEST(Probes, ConfigurationErrors)
     CaseSpec s;
     writeCase(dir.str(), s);
     auto expectError = [&](const std::string& functions, const std::string& what) {
-        s.functions = functions;
-        writeFile(dir / "system/controlDict", controlDictText(s));
-        try {
-            QuietCout quiet;
-            InProcessRun run(dir.str());
-            ADD_FAILURE() << "no error, expected " << what;
-        } catch (const mps::FoamError& e) {
-            EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
-        }
+        expectFunctionObjectError(dir.str(), s, functions, what);
     };
     expectError("probes { type probes; fields (U); probeLocations ((0 0 0)); }", "only the field p can be probed");
     expectError("probes { type probes; probeLocations (); }", "give at least one location");
