@@ -4,9 +4,11 @@
 #include "../dictionary/Lexer.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -50,6 +52,7 @@ struct FieldFile {
     std::string className;
     WriteFormat format = WriteFormat::ascii;
     std::size_t pos = 0;
+    std::size_t fileSize = 0;  // of the whole file (src may hold only its head)
 
     [[noreturn]] void fail(const std::string& what) const
     {
@@ -98,11 +101,28 @@ struct FieldFile {
     }
 };
 
-FieldFile openField(const std::string& path, const std::string& expectedClass)
+// The first `bytes` of a file: enough for the header and the list size.
+std::shared_ptr<const SourceFile> loadHead(const std::string& path, std::size_t bytes)
+{
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FoamError("Cannot open file '" + path + "': it does not exist or is not readable");
+    auto f = std::make_shared<SourceFile>();
+    f->name = f->path = path;
+    f->text.resize(bytes);
+    in.read(f->text.data(), static_cast<std::streamsize>(bytes));
+    f->text.resize(static_cast<std::size_t>(in.gcount()));
+    return f;
+}
+
+// src: the file's text, or only its head (loadHead); null loads the whole file.
+FieldFile openField(const std::string& path, const std::string& expectedClass,
+                    std::shared_ptr<const SourceFile> src = nullptr)
 {
     FieldFile f;
     f.path = path;
-    f.src = DictionaryParser::loadFile(path, path);
+    f.src = src ? src : DictionaryParser::loadFile(path, path);
+    std::error_code ec;
+    f.fileSize = src ? static_cast<std::size_t>(std::filesystem::file_size(path, ec)) : f.src->text.size();
     Lexer lex(f.src);
     Token t = lex.next();
     if (!(t.isWord() && t.text == "FoamFile")) f.fail("missing FoamFile header");
@@ -125,14 +145,29 @@ FieldFile openField(const std::string& path, const std::string& expectedClass)
     return f;
 }
 
+// Smallest size of one list item: binary, and ascii with its separator.
+struct ItemBytes {
+    std::size_t binary, ascii;
+};
+constexpr ItemBytes scalarBytes{8, 2}, vectorBytes{24, 7}, labelBytes{4, 2};
+
 // Reads "N" and then either "N{value}" (uniform) or the list opening; returns N.
-long listSize(FieldFile& f, bool& uniform)
+// N must fit the rest of the file, so a wrong or corrupt size is an error
+// before anything is allocated for it.
+long listSize(FieldFile& f, bool& uniform, ItemBytes item)
 {
     double n = f.number();
-    if (n < 0 || n != static_cast<long>(n)) f.fail("list size must be a non-negative integer");
+    if (!(n >= 0) || n != std::floor(n) || n > 2147483647.0)
+        f.fail("list size must be an integer between 0 and 2147483647");
     f.skipSpace();
     uniform = f.pos < f.s().size() && f.s()[f.pos] == '{';
     f.expect(uniform ? '{' : '(');
+    const double room = static_cast<double>(f.fileSize - std::min(f.fileSize, f.pos)) + 1;
+    const double need = n * static_cast<double>(f.format == WriteFormat::binary ? item.binary : item.ascii);
+    if (!uniform && need > room + static_cast<double>(item.ascii))
+        f.fail("the list size " + std::to_string(static_cast<long>(n)) + " is larger than the file holds (" +
+               std::to_string(f.fileSize) + " bytes): the file is truncated or its size is wrong. "
+               "Regenerate it (mpsBlockParticles) or fix the size");
     return static_cast<long>(n);
 }
 
@@ -199,7 +234,7 @@ std::vector<double> readScalarField(const std::string& path)
 {
     FieldFile f = openField(path, "scalarField");
     bool uniform;
-    long n = listSize(f, uniform);
+    long n = listSize(f, uniform, scalarBytes);
     std::vector<double> v(static_cast<std::size_t>(n));
     if (uniform) {
         double u = f.number();
@@ -216,32 +251,31 @@ void readVectorField(const std::string& path, std::vector<double>& x, std::vecto
 {
     FieldFile f = openField(path, "vectorField");
     bool uniform;
-    long n = listSize(f, uniform);
+    long n = listSize(f, uniform, vectorBytes);
     x.assign(static_cast<std::size_t>(n), 0.0);
     y.assign(static_cast<std::size_t>(n), 0.0);
-    auto one = [&](std::size_t i) {
+    auto one = [&](double& xi, double& yi) {
         if (f.format == WriteFormat::binary && !uniform) {
-            x[i] = f.raw<double>();
-            y[i] = f.raw<double>();
+            xi = f.raw<double>();
+            yi = f.raw<double>();
             f.raw<double>();
         } else {
             f.expect('(');
-            x[i] = f.number();
-            y[i] = f.number();
+            xi = f.number();
+            yi = f.number();
             f.number();
             f.expect(')');
         }
     };
     if (uniform) {
-        one(0);
+        double ux = 0, uy = 0;  // read even for N = 0, which has no element to hold it
+        one(ux, uy);
         f.expect('}');
-        for (std::size_t i = 1; i < x.size(); ++i) {
-            x[i] = x[0];
-            y[i] = y[0];
-        }
+        std::fill(x.begin(), x.end(), ux);
+        std::fill(y.begin(), y.end(), uy);
         return;
     }
-    for (std::size_t i = 0; i < x.size(); ++i) one(i);
+    for (std::size_t i = 0; i < x.size(); ++i) one(x[i], y[i]);
     f.expect(')');
 }
 
@@ -249,7 +283,7 @@ std::vector<int> readLabelField(const std::string& path)
 {
     FieldFile f = openField(path, "labelField");
     bool uniform;
-    long n = listSize(f, uniform);
+    long n = listSize(f, uniform, labelBytes);
     std::vector<int> v(static_cast<std::size_t>(n));
     if (uniform) {
         int u = static_cast<int>(f.number());
@@ -260,6 +294,14 @@ std::vector<int> readLabelField(const std::string& path)
     for (auto& l : v) l = f.format == WriteFormat::binary ? f.raw<std::int32_t>() : static_cast<int>(f.number());
     f.expect(')');
     return v;
+}
+
+long readFieldSize(const std::string& path, const std::string& className)
+{
+    FieldFile f = openField(path, className, loadHead(path, 65536));
+    bool uniform;
+    const ItemBytes item = className == "vectorField" ? vectorBytes : className == "labelField" ? labelBytes : scalarBytes;
+    return listSize(f, uniform, item);
 }
 
 } // namespace mps

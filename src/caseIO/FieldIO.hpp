@@ -31,4 +31,8 @@ std::vector<double> readScalarField(const std::string& path);
 void readVectorField(const std::string& path, std::vector<double>& x, std::vector<double>& y);
 std::vector<int> readLabelField(const std::string& path);
 
+// The list size of a field file (className: scalarField, vectorField or
+// labelField), from its head only: cheap on a large file.
+long readFieldSize(const std::string& path, const std::string& className);
+
 } // namespace mps

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -10,7 +11,27 @@ namespace mps {
 
 namespace {
 const auto positive = [](const double& v) { return v > 0; };
+const auto finitePositive = [](const double& v) { return v > 0 && std::isfinite(v); };
+
+// A run must take at least one step: endTime after the start time. A deltaT
+// longer than the run gives one step of the run's length (OpenFOAM's
+// behaviour), said in the log. Returns the first step.
+double checkRunLength(const Dictionary& d, double startTime, const std::string& startName, double endTime, double dt)
+{
+    if (!(endTime > startTime)) {
+        std::ostringstream os;
+        os << "endTime " << endTime << " in system/controlDict is not after the start time " << startName
+           << " (startFrom " << d.getOrDefault<std::string>("startFrom", "startTime")
+           << "): the run would take no step\n  Set endTime above " << startName
+           << ", or start from an earlier time folder.\n  at " << d.entry("endTime").where();
+        throw FoamError(os.str());
+    }
+    if (dt <= endTime - startTime) return dt;
+    std::cout << "--> FOAM Warning: deltaT " << dt << " in system/controlDict is longer than the run (endTime - startTime = "
+              << endTime - startTime << "): taking one step of " << endTime - startTime << " s\n";
+    return endTime - startTime;
 }
+} // namespace
 
 Time::Time(const std::string& caseDir) : case_(caseDir), dictPath_(path("system/controlDict"))
 {
@@ -19,6 +40,7 @@ Time::Time(const std::string& caseDir) : case_(caseDir), dictPath_(path("system/
     startTime_ = beginTime_ = t_ = start.value;
     startName_ = start.name;
     readTimeState();
+    dt_ = checkRunLength(controlDict_, startTime_, startName_, endTime_, dt_);
     for (const auto& td : listTimes(case_))
         if (td.value <= startTime_ + 1e-12) written_.push_back(td.name);
 }
@@ -30,8 +52,8 @@ void Time::read()
     mtime_ = fs::last_write_time(dictPath_, ec);
     const Dictionary& d = controlDict_;
 
-    endTime_ = d.get<double>("endTime");
-    dt_ = d.getChecked<double>("deltaT", positive, "deltaT must be > 0");
+    endTime_ = d.getChecked<double>("endTime", [](const double& v) { return std::isfinite(v); }, "endTime must be finite");
+    dt_ = d.getChecked<double>("deltaT", finitePositive, "deltaT must be > 0 and finite");
     std::string stop = d.getWordOf("stopAt", {"endTime", "writeNow", "noWriteNow", "nextWrite"}, "endTime");
     stopAt_ = stop == "writeNow" ? StopAt::writeNow
             : stop == "noWriteNow" ? StopAt::noWriteNow
@@ -39,7 +61,7 @@ void Time::read()
     std::string wc = d.getWordOf("writeControl", {"timeStep", "runTime", "adjustableRunTime"}, "timeStep");
     writeControl_ = wc == "runTime" ? WriteControl::runTime
                   : wc == "adjustableRunTime" ? WriteControl::adjustableRunTime : WriteControl::timeStep;
-    writeInterval_ = d.getChecked<double>("writeInterval", positive, "writeInterval must be > 0");
+    writeInterval_ = d.getChecked<double>("writeInterval", finitePositive, "writeInterval must be > 0 and finite");
     if (writeControl_ == WriteControl::timeStep && writeInterval_ != std::floor(writeInterval_))
         d.failValue("writeInterval", "with writeControl timeStep it is a number of steps (an integer)");
     purgeWrite_ = d.getCheckedOrDefault<int>("purgeWrite", 0, [](const int& v) { return v >= 0; }, "must be >= 0");
@@ -51,7 +73,8 @@ void Time::read()
                                         "must be between 1 and 17");
     timePrecision_ = std::max(timePrecision_ == 6 ? tp : timePrecision_, tp);
     adjustTimeStep_ = d.getOrDefault<bool>("adjustTimeStep", false);
-    maxCo_ = d.getCheckedOrDefault<double>("maxCo", 0.2, positive, "maxCo must be > 0");
+    maxCo_ = d.getCheckedOrDefault<double>("maxCo", 0.2, [](const double& v) { return v > 0 && v <= 1; },
+                                           "maxCo must be in (0, 1] (0.2 is typical for MPS)");
     maxDeltaT_ = d.getCheckedOrDefault<double>("maxDeltaT", 1e300, positive, "maxDeltaT must be > 0");
     runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
 }

@@ -68,22 +68,28 @@ void writeTimeFolderAtomically(const std::string& caseDir, const std::string& na
     fs::path final = fs::path(caseDir) / name;
     std::error_code ec;
     fs::remove_all(tmp, ec);
-    fs::create_directories(tmp);
+    // No error (in fill or in the renames) leaves the hidden temporary behind.
     try {
+        fs::create_directories(tmp);
         fill(tmp.string());
+        if (fs::exists(final)) {
+            // rename() cannot replace a non-empty folder: move the old one aside first.
+            fs::path old = fs::path(caseDir) / (tmpPrefix + name + ".old");
+            fs::remove_all(old, ec);
+            fs::rename(final, old);
+            try {
+                fs::rename(tmp, final);
+            } catch (...) {
+                fs::rename(old, final, ec);  // the earlier folder stays as it was
+                throw;
+            }
+            fs::remove_all(old, ec);
+        } else {
+            fs::rename(tmp, final);
+        }
     } catch (...) {
         fs::remove_all(tmp, ec);
         throw;
-    }
-    if (fs::exists(final)) {
-        // rename() cannot replace a non-empty folder: move the old one aside first.
-        fs::path old = fs::path(caseDir) / (tmpPrefix + name + ".old");
-        fs::remove_all(old, ec);
-        fs::rename(final, old);
-        fs::rename(tmp, final);
-        fs::remove_all(old, ec);
-    } else {
-        fs::rename(tmp, final);
     }
 }
 
@@ -91,13 +97,19 @@ void writeFileAtomically(const std::string& path, const std::string& content)
 {
     fs::path p(path);
     fs::path tmp = p.parent_path() / ("." + p.filename().string() + ".tmp");
-    {
-        std::ofstream os(tmp, std::ios::binary);
-        if (!os) throw FoamError("Cannot write file " + tmp.string());
-        os << content;
-        if (!os) throw FoamError("Error writing file " + tmp.string());
+    std::error_code ec;
+    try {
+        {
+            std::ofstream os(tmp, std::ios::binary);
+            if (!os) throw FoamError("Cannot write file " + tmp.string());
+            os << content;
+            if (!os) throw FoamError("Error writing file " + tmp.string());
+        }
+        fs::rename(tmp, p);
+    } catch (...) {
+        fs::remove(tmp, ec);
+        throw;
     }
-    fs::rename(tmp, p);
 }
 
 } // namespace mps

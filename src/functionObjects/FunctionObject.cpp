@@ -1,10 +1,12 @@
 #include "FunctionObject.hpp"
+#include "Sampling.hpp"
 #include "caseIO/Time.hpp"
 #include "caseIO/TimeFolders.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -108,6 +110,23 @@ bool FunctionObject::openOutput(std::ofstream& os, const std::string& file)
     os.open(dir / file);
     if (!os) throw FoamError("Cannot write " + (dir / file).string());
     return true;
+}
+
+std::vector<char> locationsOutside(const std::string& name, const std::vector<Vector>& locations, const Vector& lo,
+                                   const Vector& hi, double tolerance, bool checkY)
+{
+    std::vector<char> outside(locations.size(), 0);
+    for (std::size_t k = 0; k < locations.size(); ++k) {
+        const Vector& p = locations[k];
+        outside[k] = p.x < lo.x - tolerance || p.x > hi.x + tolerance ||
+                     (checkY && (p.y < lo.y - tolerance || p.y > hi.y + tolerance)) || !std::isfinite(mag(p));
+        if (outside[k])
+            std::cout << "--> FOAM Warning: " << name << ": location " << k << " " << p << " is outside the tank ("
+                      << lo.x << ' ' << lo.y << ") - (" << hi.x << ' ' << hi.y
+                      << ") of constant/particleProperties (tank frame); it is written as nan.\n"
+                      << "    Fix the location in system/controlDict (functions." << name << ").\n";
+    }
+    return outside;
 }
 
 } // namespace mps

@@ -7,6 +7,8 @@
 #include "motion/MotionModel.hpp"
 
 #include <cstddef>
+#include <string>
+#include <vector>
 
 namespace mps {
 
@@ -27,5 +29,12 @@ double interfaceElevation(const MpsFields& f, const MotionModel& m, const RigidM
 // neighbour list, which must hold every particle within rOut of i.
 bool surroundedAllRound(const Particles& P, const NeighbourList& nl, std::size_t i, double rIn, double rOut,
                         int sectors);
+
+// Flags the locations outside the domain [lo, hi] by more than `tolerance`
+// (checking y only when `checkY`), and warns for each, naming the function
+// object `name`: such a location is written as nan, as OpenFOAM's probes do
+// for a location outside the mesh.
+std::vector<char> locationsOutside(const std::string& name, const std::vector<Vector>& locations, const Vector& lo,
+                                   const Vector& hi, double tolerance, bool checkY);
 
 } // namespace mps

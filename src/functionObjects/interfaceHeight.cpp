@@ -4,7 +4,8 @@
 // number density is at least `minDensity` n0 (default 0.5; spray and thin
 // jets have fewer neighbours and do not count), plus l0/2 because a particle
 // stands for a cell of size l0. Heights are measured from the tank bottom
-// (domainMin.y) in the tank frame. Written to postProcessing/<name>/<t0>/height.dat.
+// (domainMin.y) in the tank frame. A gauge outside the tank (by more than
+// l0) is warned about at the start and written as nan. Written to postProcessing/<name>/<t0>/height.dat.
 
 #include "FunctionObject.hpp"
 #include "Sampling.hpp"
@@ -38,6 +39,8 @@ public:
                                                        "minDensity must be in [0, 1)"))
     {
         if (locations_.empty()) dict.failValue("locations", "give at least one location");
+        // Only x places a gauge (it is a vertical line through the tank).
+        outside_ = locationsOutside(name, locations_, solver.domainMin(), solver.domainMax(), solver.parameters().l0, false);
         if (openOutput(os_, "height.dat")) {
             for (std::size_t k = 0; k < locations_.size(); ++k)
                 os_ << "# Location " << k << " (" << locations_[k].x << ' ' << locations_[k].y << ' ' << locations_[k].z << ")\n";
@@ -53,8 +56,11 @@ public:
         const RigidMotion state = m.at(time_.value());
         const double l0 = solver_.parameters().l0, nMin = minDensity_ * solver_.parameters().numberDensity.n0;
         os_ << time_.timeName();
-        for (const Vector& loc : locations_)
-            os_ << ' ' << interfaceElevation(solver_.fields(), m, state, loc.x, l0, nMin, solver_.domainMin().y);
+        for (std::size_t k = 0; k < locations_.size(); ++k)
+            os_ << ' '
+                << (outside_[k] ? std::nan("")
+                                : interfaceElevation(solver_.fields(), m, state, locations_[k].x, l0, nMin,
+                                                     solver_.domainMin().y));
         os_ << '\n';
         os_.flush();
     }
@@ -62,6 +68,7 @@ public:
 private:
     const MpsSolver& solver_;
     std::vector<Vector> locations_;
+    std::vector<char> outside_;  // outside the tank: written as nan
     double minDensity_;
     std::ofstream os_;
 };

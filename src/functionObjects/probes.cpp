@@ -2,7 +2,9 @@
 // fields (p); probeLocations ((x y z) ...);`). A probe reads the kernel-
 // weighted mean pressure of the fluid and wall particles within `radius`
 // (default 2.1 l0) of the point, W = R/r - 1 as in the MPS kernel; with no
-// particle in range (a dry sensor) it reads 0. Dummy particles are left out:
+// particle in range (a dry sensor) it reads 0. A location outside the tank
+// (by more than l0) is warned about at the start and written as nan, as
+// OpenFOAM's probes do for a location outside the mesh. Dummy particles are left out:
 // their pressure is only a push for the gradient, not a solution of the PPE.
 // Locations are given in the tank frame at rest and move with the tank.
 //
@@ -47,6 +49,8 @@ public:
         for (const auto& fld : fields)
             if (fld != "p") dict.failValue("fields", "only the field p can be probed");
         if (locations_.empty()) dict.failValue("probeLocations", "give at least one location");
+        // A probe on the wall line reads the wall particles: l0 of tolerance.
+        outside_ = locationsOutside(name, locations_, solver.domainMin(), solver.domainMax(), solver.parameters().l0, true);
         if (openOutput(os_, "p")) writeHeader();
         os_ << std::setprecision(precision_);
     }
@@ -55,10 +59,11 @@ public:
         const MotionModel& m = solver_.motion();
         RigidMotion state = m.at(time_.value());
         os_ << std::setw(width_) << time_.timeName();
-        for (const Vector& loc : locations_) {
+        for (std::size_t k = 0; k < locations_.size(); ++k) {
             double x, y, u, v;
-            m.place(state, loc.x, loc.y, x, y, u, v);
-            os_ << ' ' << std::setw(width_) << probePressure(solver_.fields().particles, x, y, radius_);
+            m.place(state, locations_[k].x, locations_[k].y, x, y, u, v);
+            const double p = outside_[k] ? std::nan("") : probePressure(solver_.fields().particles, x, y, radius_);
+            os_ << ' ' << std::setw(width_) << p;
         }
         os_ << '\n';
         os_.flush();
@@ -77,6 +82,7 @@ private:
 
     const MpsSolver& solver_;
     std::vector<Vector> locations_;
+    std::vector<char> outside_;  // outside the tank: written as nan
     double radius_;
     int precision_, width_;
     std::ofstream os_;

@@ -1,22 +1,31 @@
 #include "MpsSolver.hpp"
+#include "caseIO/CaseChecks.hpp"
+#include "dictionary/Dimensioned.hpp"
 #include "mpsOperators/Operators.hpp"
+#include "particles/MemoryBudget.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 namespace mps {
 
 namespace {
 const auto positive = [](const double& v) { return v > 0; };
 const auto nonNegative = [](const double& v) { return v >= 0; };
+const auto finitePositive = [](const double& v) { return v > 0 && std::isfinite(v); };
+const auto finiteNonNegative = [](const double& v) { return v >= 0 && std::isfinite(v); };
 } // namespace
 
 MpsSolver::MpsSolver(Time& time) : time_(time)
 {
+    // Fail before computing anything, not at the first write.
+    requireWritableCase(time_.caseDir());
     readProperties();
     readSchemes();
     readSolution();
+    checkTimeStep();
     motion_ = MotionModel::New(time_.caseDir());
     readStartTime();
     associateDummies();
@@ -30,15 +39,49 @@ MpsSolver::MpsSolver(Time& time) : time_(time)
 void MpsSolver::readProperties()
 {
     Dictionary transport = Dictionary::readFile(time_.path("constant/transportProperties"), "constant/transportProperties");
-    phys_.rho = transport.getChecked<double>("rho", positive, "density must be > 0");
-    phys_.nu = transport.getChecked<double>("nu", nonNegative, "kinematic viscosity must be >= 0 (0 switches viscosity off)");
+    checkDimensions(transport, "rho", dims::density);
+    checkDimensions(transport, "nu", dims::kinematicViscosity);
+    phys_.rho = transport.getChecked<double>("rho", finitePositive, "density must be > 0 and finite");
+    phys_.nu = transport.getChecked<double>("nu", finiteNonNegative,
+                                            "kinematic viscosity must be >= 0 and finite (0 switches viscosity off)");
     Dictionary g = Dictionary::readFile(time_.path("constant/g"), "constant/g");
-    phys_.g = g.get<Vector>("value");
+    checkDimensions(g, "dimensions", dims::acceleration);
+    checkDimensions(g, "value", dims::acceleration);
+    phys_.g = g.getChecked<Vector>("value", [](const Vector& v) { return std::isfinite(mag(v)); }, "gravity must be finite");
 
     Dictionary pp = Dictionary::readFile(time_.path("constant/particleProperties"), "constant/particleProperties");
-    params_.l0 = pp.getChecked<double>("l0", positive, "particle spacing must be > 0");
+    params_.l0 = pp.getChecked<double>("l0", finitePositive, "particle spacing must be > 0 and finite");
     domainMin_ = pp.get<Vector>("domainMin");
     domainMax_ = pp.get<Vector>("domainMax");
+    if (!(domainMax_.x > domainMin_.x && domainMax_.y > domainMin_.y) || !std::isfinite(mag(domainMax_ - domainMin_)))
+        pp.failValue("domainMax", "the domain must have domainMax above domainMin in x and y; regenerate with mpsBlockParticles");
+    const auto count = [](const long& v) { return v >= 0; };
+    layout_.fluid = pp.getCheckedOrDefault<long>("nFluid", -1, count, "must be >= 0");
+    layout_.wall = pp.getCheckedOrDefault<long>("nWall", -1, count, "must be >= 0");
+    layout_.dummy = pp.getCheckedOrDefault<long>("nDummy", -1, count, "must be >= 0");
+    if (layout_.given())
+        requireMemory(solverBytesPerParticle * static_cast<double>(layout_.total()),
+                      "mpsSloshingFoam, for the " + std::to_string(layout_.total()) +
+                          " particles of constant/particleProperties,",
+                      "Use a larger l0 in system/mpsBlockParticlesDict (fewer particles) or a machine with more memory.");
+}
+
+void MpsSolver::checkTimeStep() const
+{
+    // A particle falling the height of the domain reaches sqrt(2 g H): a first
+    // step that moves it more than l0 is a typo (deltaT 1e300), not a run.
+    const double height = domainMax_.y - domainMin_.y;
+    const double speed = std::sqrt(2.0 * std::max(mag(phys_.g), 1.0) * height);
+    const double dt = time_.adjustTimeStep() ? std::min(time_.deltaT(), time_.maxDeltaT()) : time_.deltaT();
+    const double co = dt * speed / params_.l0;
+    if (co <= 1) return;
+    std::ostringstream msg;
+    msg.precision(4);
+    msg << "deltaT " << dt << " s gives a Courant number of " << co << " (on l0 = " << params_.l0
+        << " m and the free-fall speed " << speed << " m/s over the domain height); it must be below 1, typically 0.2.\n"
+        << "  Set deltaT <= " << 0.2 * params_.l0 / speed << " in system/controlDict";
+    if (!time_.adjustTimeStep()) throw FoamError(msg.str() + ", or use adjustTimeStep yes.");
+    std::cout << "--> FOAM Warning: the first step: " << msg.str() << " or maxDeltaT.\n";
 }
 
 void MpsSolver::readSchemes()

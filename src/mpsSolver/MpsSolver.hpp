@@ -6,6 +6,7 @@
 
 #include "StageProfile.hpp"
 #include "MpsFields.hpp"
+#include "StartChecks.hpp"
 #include "caseIO/Time.hpp"
 #include "freeSurface/FreeSurfaceModel.hpp"
 #include "linearSolvers/LinearSolver.hpp"
@@ -81,6 +82,8 @@ private:
     void readSchemes();
     void readSolution();
     void readStartTime();
+    void checkStartFields();
+    void checkTimeStep() const;
     void associateDummies();
 
     void searchNeighbours();
@@ -103,6 +106,7 @@ private:
     MpsParameters params_;
     MpsSettings settings_;
     Vector domainMin_, domainMax_;
+    LayoutCounts layout_;                // particle counts constant/particleProperties was written for
 
     std::unique_ptr<PpeSourceModel> source_;
     std::unique_ptr<FreeSurfaceModel> freeSurface_;

@@ -4,6 +4,7 @@
 #include "MpsSolver.hpp"
 #include "caseIO/FieldIO.hpp"
 #include "caseIO/TimeFolders.hpp"
+#include "particles/MemoryBudget.hpp"
 #include "particles/NeighbourList.hpp"
 
 #include <filesystem>
@@ -19,42 +20,41 @@ namespace mps {
 void MpsSolver::readStartTime()
 {
     removeStaleTemporaries(time_.caseDir());
-    const std::string dir = time_.path(time_.startTimeName());
-    auto field = [&](const char* name) {
-        std::string p = (fs::path(dir) / name).string();
+    const std::string& name = time_.startTimeName();
+    const std::string dir = time_.path(name);
+    auto field = [&](const char* f) {
+        std::string p = (fs::path(dir) / f).string();
         if (!fs::exists(p))
-            throw FoamError("Cannot find field '" + std::string(name) + "' in time folder " + time_.startTimeName() +
-                            " (" + p + ")\n  Generate the initial time with mpsBlockParticles.");
+            throw FoamError("Cannot find field '" + std::string(f) + "' in time folder " + name + " (" + p +
+                            ")\n  Generate the initial time with mpsBlockParticles.");
         return p;
     };
+    // Sizes from the files' heads first: a count the machine cannot hold, or
+    // fields of different lengths, are refused before anything is allocated.
+    const long n = readFieldSize(field("positions"), "vectorField");
+    requireMemory(solverBytesPerParticle * static_cast<double>(n),
+                  "mpsSloshingFoam, for the " + std::to_string(n) + " particles of " + name + "/positions,",
+                  "Use a larger l0 in system/mpsBlockParticlesDict (fewer particles) or a machine with more memory.");
+    auto sameSize = [&](const char* f, const char* cls) {
+        long m = readFieldSize(field(f), cls);
+        if (m != n)
+            throw FoamError(name + "/" + f + " has " + std::to_string(m) + " entries but " + name + "/positions has " +
+                            std::to_string(n) + "\n  Every field of a time folder has one entry per particle: " +
+                            regenerateFix);
+    };
+    sameSize("particleType", "labelField");
+    sameSize("U", "vectorField");
+    sameSize("p", "scalarField");
+
     Particles& P = f_.particles;
     readVectorField(field("positions"), P.x, P.y);
-    const std::size_t n = P.x.size();
     P.type = readLabelField(field("particleType"));
     std::vector<double> uy;
     readVectorField(field("U"), P.u, uy);
     P.v = uy;
     P.p = readScalarField(field("p"));
-    auto check = [&](std::size_t m, const char* name) {
-        if (m != n)
-            throw FoamError("Field '" + std::string(name) + "' in time " + time_.startTimeName() + " has " +
-                            std::to_string(m) + " values but positions has " + std::to_string(n));
-    };
-    check(P.type.size(), "particleType");
-    check(P.u.size(), "U");
-    check(P.p.size(), "p");
-    P.countTypes();
-
+    checkStartFields();
     const std::size_t nu = P.nUnknowns(), nf = P.nFluid;
-    const RigidMotion atStart = motion_->at(time_.value());
-    for (std::size_t i = 0; i < nf; ++i) {
-        double x, y;  // tank frame
-        motion_->restPosition(atStart, P.x[i], P.y[i], x, y);
-        if (x < domainMin_.x || x > domainMax_.x || y < domainMin_.y || y > domainMax_.y)
-            throw FoamError("Fluid particle " + std::to_string(i) + " at (" + std::to_string(P.x[i]) + " " +
-                            std::to_string(P.y[i]) + ") in time " + time_.startTimeName() +
-                            " is outside the tank given by constant/particleProperties (domainMin, domainMax)");
-    }
 
     fs::path timeFile = fs::path(dir) / "uniform/time";
     if (fs::exists(timeFile)) {
@@ -68,8 +68,15 @@ void MpsSolver::readStartTime()
     RigidMotion m = motion_->at(time_.value());
     for (std::size_t i = nf; i < P.size(); ++i) motion_->restPosition(m, P.x[i], P.y[i], x0_[i - nf], y0_[i - nf]);
     // Written rest positions are exact (restart bit for bit); the inverse transform is off by round-off.
-    if (fs::exists(fs::path(dir) / "positions0")) readVectorField((fs::path(dir) / "positions0").string(), x0_, y0_);
-    check(x0_.size() + nf, "positions0");
+    if (fs::exists(fs::path(dir) / "positions0")) {
+        const std::string file = (fs::path(dir) / "positions0").string();
+        if (readFieldSize(file, "vectorField") != static_cast<long>(P.size() - nf))
+            throw FoamError(name + "/positions0 has " + std::to_string(readFieldSize(file, "vectorField")) +
+                            " entries but the time has " + std::to_string(P.size() - nf) +
+                            " wall and dummy particles\n  " + regenerateFix);
+        readVectorField(file, x0_, y0_);
+        requireFinite(name + "/positions0", x0_, &y0_);
+    }
 
     // Work arrays sized once: the time loop allocates nothing after this.
     f_.n.assign(nu, 0);
@@ -91,6 +98,44 @@ void MpsSolver::readStartTime()
     sol_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nu));
     lastGood_ = P;
     lastGoodSurface_ = f_.surface;
+}
+
+void MpsSolver::checkStartFields()
+{
+    Particles& P = f_.particles;
+    const std::string& name = time_.startTimeName();
+    requireFinite(name + "/positions", P.x, &P.y);
+    requireFinite(name + "/U", P.u, &P.v);
+    requireFinite(name + "/p", P.p, nullptr);
+    requireParticleTypes(name + "/particleType", P.type);
+    P.countTypes();
+    requireLayout(name + "/positions", layout_, static_cast<long>(P.size()), static_cast<long>(P.nFluid),
+                  static_cast<long>(P.nWall), static_cast<long>(P.nDummy));
+
+    // Fluid must be inside the domain (the tank frame at the start time);
+    // walls and dummies within one domain size of it, which any layer count
+    // of mpsBlockParticles is, and which keeps the neighbour grid bounded.
+    const RigidMotion atStart = motion_->at(time_.value());
+    const Vector size = domainMax_ - domainMin_;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        double x, y;
+        motion_->restPosition(atStart, P.x[i], P.y[i], x, y);
+        const double mx = i < P.nFluid ? 0 : size.x, my = i < P.nFluid ? 0 : size.y;
+        if (x >= domainMin_.x - mx && x <= domainMax_.x + mx && y >= domainMin_.y - my && y <= domainMax_.y + my)
+            continue;
+        std::ostringstream os;
+        os.precision(12);
+        os << name << "/positions: entry " << i << " at (" << P.x[i] << ' ' << P.y[i] << " 0) is "
+           << (i < P.nFluid ? "" : "far ") << "outside the tank given by constant/particleProperties (domainMin ("
+           << domainMin_.x << ' ' << domainMin_.y << "), domainMax (" << domainMax_.x << ' ' << domainMax_.y << ")): "
+           << (i < P.nFluid ? "a fluid particle must be inside it"
+                            : "a wall or dummy particle must be within one tank size of it")
+           << ". Regenerate with mpsBlockParticles or fix the value.";
+        throw FoamError(os.str());
+    }
+    std::vector<double> wx(P.x.begin() + static_cast<long>(P.nFluid), P.x.begin() + static_cast<long>(P.nUnknowns()));
+    std::vector<double> wy(P.y.begin() + static_cast<long>(P.nFluid), P.y.begin() + static_cast<long>(P.nUnknowns()));
+    requireWallSpacing(name + "/positions", wx, wy, 0, P.nWall, params_.l0);
 }
 
 void MpsSolver::associateDummies()

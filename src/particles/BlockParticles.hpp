@@ -15,6 +15,18 @@ struct BlockParticles {
 
 // Reads system/mpsBlockParticlesDict (see README) and builds the particles;
 // rho and |g| are used for the optional hydrostatic initial pressure.
+// Sizes are checked first: an inverted or zero-size tank or fluid block, a
+// block outside the tank and an l0 larger than half the tank are errors.
 BlockParticles generateBlockParticles(const Dictionary& dict, double rho, double g);
+
+// What generateBlockParticles would make, computed from the dictionary alone
+// (the same checks, no allocation), so that a huge case is refused up front.
+struct BlockEstimate {
+    double fluid = 0;     // upper bound (overlapping blocks count once in the real run)
+    double boundary = 0;  // wall and dummy, exact
+    double generatorBytes = 0, fileBytes = 0, solverBytes = 0;
+    double particles() const { return fluid + boundary; }
+};
+BlockEstimate estimateBlockParticles(const Dictionary& dict);
 
 } // namespace mps

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace mps {
 
@@ -12,10 +13,16 @@ void NeighbourList::binParticles(const std::vector<double>& x, const std::vector
     const std::size_t n = x.size();
     double xmin = std::numeric_limits<double>::max(), ymin = xmin;
     double xmax = -xmin, ymax = -xmin;
+    if (!(radius_ > 0) || !std::isfinite(radius_)) throw FoamError("Neighbour search: the radius must be > 0 and finite");
     for (std::size_t i = 0; i < n; ++i) {
+        // A NaN or infinite position would give a cell index out of range.
+        if (!std::isfinite(x[i]) || !std::isfinite(y[i]))
+            throw FoamError("Neighbour search: particle " + std::to_string(i) + " has a non-finite position (" +
+                            std::to_string(x[i]) + " " + std::to_string(y[i]) + ")");
         xmin = std::min(xmin, x[i]); xmax = std::max(xmax, x[i]);
         ymin = std::min(ymin, y[i]); ymax = std::max(ymax, y[i]);
     }
+    if (n == 0) xmin = xmax = ymin = ymax = 0;
     x0_ = xmin;
     y0_ = ymin;
     double cx = std::floor((xmax - xmin) / radius_) + 1, cy = std::floor((ymax - ymin) / radius_) + 1;
@@ -29,7 +36,9 @@ void NeighbourList::binParticles(const std::vector<double>& x, const std::vector
     cellStart_.assign(nc + 1, 0);
     cellOf_.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        int ix = static_cast<int>((x[i] - x0_) / radius_), iy = static_cast<int>((y[i] - y0_) / radius_);
+        // Clamped: rounding must never put a particle outside the grid.
+        int ix = std::clamp(static_cast<int>((x[i] - x0_) / radius_), 0, ncx_ - 1);
+        int iy = std::clamp(static_cast<int>((y[i] - y0_) / radius_), 0, ncy_ - 1);
         int c = iy * ncx_ + ix;
         cellOf_[i] = c;
         ++cellStart_[static_cast<std::size_t>(c) + 1];
@@ -46,6 +55,9 @@ void NeighbourList::binParticles(const std::vector<double>& x, const std::vector
 
 void NeighbourList::build(const std::vector<double>& x, const std::vector<double>& y, std::size_t nRows, double radius)
 {
+    if (y.size() != x.size() || nRows > x.size())
+        throw FoamError("Neighbour search: " + std::to_string(x.size()) + " x, " + std::to_string(y.size()) +
+                        " y coordinates for " + std::to_string(nRows) + " rows");
     radius_ = radius;
     binParticles(x, y);
     bx_.assign(x.begin(), x.end());

@@ -28,3 +28,6 @@ add_custom_target(sloshingTests DEPENDS
   sloshing_motionLawTests sloshing_tankMotionTests sloshing_probeTests
   sloshing_interfaceHeightTests sloshing_misdetectionTests sloshing_dsmeCaseTests
   sloshing_roofImpactTests)
+
+# Bad case input (issue 12): fields, sizes, dimensions, run control, read-only cases.
+mps_sloshing_test(robustnessInputTests)
