@@ -165,7 +165,8 @@ long listSize(FieldFile& f, bool& uniform, ItemBytes item)
     const double room = static_cast<double>(f.fileSize - std::min(f.fileSize, f.pos)) + 1;
     const double need = n * static_cast<double>(f.format == WriteFormat::binary ? item.binary : item.ascii);
     if (!uniform && need > room + static_cast<double>(item.ascii))
-        f.fail("the list size " + std::to_string(static_cast<long>(n)) + " is larger than the file holds (" +
+        f.fail(std::string(f.format == WriteFormat::binary ? "binary data ends early: " : "") + "the list size " +
+               std::to_string(static_cast<long>(n)) + " is larger than the file holds (" +
                std::to_string(f.fileSize) + " bytes): the file is truncated or its size is wrong. "
                "Regenerate it (mpsBlockParticles) or fix the size");
     return static_cast<long>(n);

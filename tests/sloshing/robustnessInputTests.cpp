@@ -238,12 +238,14 @@ TEST(InputMemory, SolverRefusesACountItCannotHold)
 TEST(InputTimeOption, TimeMustBeANumberAndStayInsideTheCase)
 {
     InputCase c("timeOption");
-    const fs::path outside = fs::path(c.dir()).parent_path().parent_path() / "x";
-    for (const std::string bad : {"../../../x", "../x", "abc", "-1", "nan", "/tmp/x", ""}) {
+    // The case is <scratch>/case: these would land in the scratch folder, beside the case.
+    const std::string scratch = fs::path(c.dir()).parent_path().string();
+    for (const std::string& bad : std::vector<std::string>{"../escaped", "../case/../escaped", scratch + "/absolute", "abc", "-1", "nan", "1e999", ""}) {
         expectRefused(c, false, {"Invalid -time '" + bad + "'", "a number >= 0"}, "-time '" + bad + "'");
         EXPECT_FALSE(fs::exists(c / "abc"));
     }
-    EXPECT_FALSE(fs::exists(outside));
+    EXPECT_FALSE(fs::exists(scratch + "/escaped"));
+    EXPECT_FALSE(fs::exists(scratch + "/absolute"));
     for (const auto& de : fs::directory_iterator(c.dir()))
         EXPECT_NE(de.path().filename().string()[0], '.') << "hidden temporary left: " << de.path();
     ASSERT_EQ(c.generate("-time 0.5"), 0) << c.log("mpsBlockParticles");

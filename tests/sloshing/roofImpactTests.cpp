@@ -81,10 +81,10 @@ TEST(RoofImpact, SlabThrownAtTheRoofEndsCleanly)
         mps::readVectorField(dir / (last + "/positions"), x, y);
         EXPECT_EQ(x.size(), mps::readScalarField(dir / (last + "/p")).size()) << "a complete time folder";
 
-        // It restarts from there.
+        // It restarts from there (one short step: a run of no step is an error).
         std::string cd = readFile(dir / "system/controlDict");
         cd = std::regex_replace(cd, std::regex("startFrom [^;]*;"), "startFrom latestTime;");
-        cd = std::regex_replace(cd, std::regex("endTime [^;]*;"), "endTime " + last + ";");
+        cd = std::regex_replace(cd, std::regex("endTime [^;]*;"), "endTime " + num(std::stod(last) + 1e-6) + ";");
         writeFile(dir / "system/controlDict", cd);
         EXPECT_EQ(runSolver(dir.str(), "restart"), 0) << readFile(dir / "log.restart");
     }
