@@ -2,7 +2,8 @@
 // The semi-implicit MPS step of METHOD.md with the practices of its section
 // "Needed in practice". One file per algorithm step, OpenFOAM-style:
 // explicitStep.cpp, collision.cpp, pressure.cpp (assembly and solve),
-// correction.cpp, safetyLimits.cpp, MpsSolverIO.cpp.
+// correction.cpp, safetyLimits.cpp, MpsSolverIO.cpp; the checks of the start
+// time's fields are in StartChecks.cpp.
 
 #include "StageProfile.hpp"
 #include "MpsFields.hpp"

@@ -133,9 +133,7 @@ void MpsSolver::checkStartFields()
            << ". Regenerate with mpsBlockParticles or fix the value.";
         throw FoamError(os.str());
     }
-    std::vector<double> wx(P.x.begin() + static_cast<long>(P.nFluid), P.x.begin() + static_cast<long>(P.nUnknowns()));
-    std::vector<double> wy(P.y.begin() + static_cast<long>(P.nFluid), P.y.begin() + static_cast<long>(P.nUnknowns()));
-    requireWallSpacing(name + "/positions", wx, wy, 0, P.nWall, params_.l0);
+    requireWallSpacing(name + "/positions", P.x, P.y, P.nFluid, P.nWall, params_.l0);
 }
 
 void MpsSolver::associateDummies()

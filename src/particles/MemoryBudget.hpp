@@ -11,7 +11,8 @@ namespace mps {
 // Peak bytes mpsSloshingFoam holds per particle: the fields and their
 // last-good copy, the neighbour list (about 180 candidates a row at re 4 l0
 // plus the skin), the PPE matrix and the solver's work vectors. Measured
-// about 2 kB on the DSME tank (l0 = 0.004, 19,287 particles); rounded up.
+// 2.2 kB (peak RSS above the 21 MB of an empty run) on the DSME tank at
+// l0 = 0.004 and 0.002 (19,287 and 73,749 particles); rounded up.
 constexpr double solverBytesPerParticle = 3000;
 
 // Physical memory the process may still use: MemAvailable of /proc/meminfo,
