@@ -428,8 +428,13 @@ std::string unprivileged() { return ::geteuid() == 0 ? "setpriv --reuid=65534 --
 
 TEST(InputWritable, ReadOnlyCaseFailsBeforeComputing)
 {
+    if (::geteuid() == 0 && std::system((unprivileged() + " true").c_str()) != 0)
+        GTEST_SKIP() << "running as root and setpriv cannot switch to user nobody: a read-only case cannot be made";
     InputCase c("readOnly");
     ASSERT_EQ(c.generate(), 0);
+    // Readable by nobody whatever the umask; the logs beside the case are written by the shell.
+    const std::string scratch = fs::path(c.dir()).parent_path().string();
+    ASSERT_EQ(std::system(("chmod -R a+rX '" + scratch + "'").c_str()), 0);
     const auto before = snapshot(c.dir());
     ASSERT_EQ(std::system(("chmod -R a-w '" + c.dir() + "'").c_str()), 0);
     const int status = c.solve("readOnly", unprivileged());
