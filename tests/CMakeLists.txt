@@ -17,3 +17,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/CMakeLists.txt)
   add_subdirectory(output)
 endif()
+# Script tests (etc/RunFunctions, the Python post-processing scripts).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/CMakeLists.txt)
+  add_subdirectory(scripts)
+endif()

@@ -132,7 +132,8 @@ void ArgList::printBanner() const
               << "PID    : " << getpid() << "\n"
               << "Case   : " << std::filesystem::absolute(case_).lexically_normal().string() << "\n"
               << "nThreads : " << threads << " (OMP_NUM_THREADS)\n"
-              << "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n";
+              << "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n"
+              << std::flush;  // a run killed before its first step still shows what it was
 }
 
 int runGuarded(int (*body)(int, char**), int argc, char** argv)

@@ -22,4 +22,13 @@ void installStopSignalHandlers()
 
 int stopSignalReceived() { return received; }
 
+const char* stopSignalName(int sig)
+{
+    switch (sig) {
+    case SIGINT: return "INT";
+    case SIGTERM: return "TERM";
+    default: return "unknown";
+    }
+}
+
 } // namespace mps

@@ -192,10 +192,21 @@ bool Time::readIfModified()
     std::error_code ec;
     auto m = fs::last_write_time(dictPath_, ec);
     if (ec || m == mtime_) return false;
-    double dt = dt_;
     std::cout << "Re-reading system/controlDict\n";
-    read();
-    if (adjustTimeStep_) dt_ = dt;  // keep the adapted step; deltaT is only the initial value
+    // A typo saved into a running case must not end the run: the settings
+    // stay as they were until the file changes again and reads cleanly.
+    const Time previous = *this;
+    try {
+        read();
+    } catch (const std::exception& e) {
+        *this = previous;
+        mtime_ = m;
+        std::cout << "--> FOAM Warning: cannot re-read system/controlDict; keeping the previous settings "
+                     "and running on (fix the file and save it again):\n"
+                  << e.what() << "\n\n" << std::flush;
+        return false;
+    }
+    if (adjustTimeStep_) dt_ = previous.dt_;  // keep the adapted step; deltaT is only the initial value
     if (stopAt_ == StopAt::writeNow || stopAt_ == StopAt::noWriteNow) std::cout << "stopAt changed: stopping\n";
     return true;
 }

@@ -7,9 +7,25 @@
 #include "TimeFolders.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace mps {
+
+// A dictionary held by a shared pointer, so that a Time can be copied (the
+// copy shares it): readIfModified keeps the previous state to go back to.
+class SharedDictionary {
+public:
+    SharedDictionary& operator=(Dictionary&& d)
+    {
+        p_ = std::make_shared<const Dictionary>(std::move(d));
+        return *this;
+    }
+    operator const Dictionary&() const { return *p_; }
+
+private:
+    std::shared_ptr<const Dictionary> p_ = std::make_shared<const Dictionary>();
+};
 
 enum class StopAt { endTime, writeNow, noWriteNow, nextWrite };
 enum class WriteControl { timeStep, runTime, adjustableRunTime };
@@ -70,7 +86,7 @@ private:
 
     std::string case_;
     std::string dictPath_;
-    Dictionary controlDict_;
+    SharedDictionary controlDict_;
     std::filesystem::file_time_type mtime_{};
 
     double t_ = 0, startTime_ = 0, endTime_ = 0, dt_ = 0, beginTime_ = 0;

@@ -97,6 +97,11 @@ private:
     void correct(double dt);
     void checkSafetyLimits();
     void writeState(const Particles& P, const std::vector<char>& surface, double t, long index, double dt);
+    // Writes the state before the failed step, except when that is the start
+    // time (its folder is never rewritten), and says where it is.
+    std::string writeLastGoodState();
+    // What in the pressure equation is inf or NaN ("" when all is finite).
+    std::string nonFiniteInPressureEquation() const;
 
     Time& time_;
     PhysicalProperties phys_;

@@ -135,9 +135,23 @@ void MpsSolver::write()
     writeState(f_.particles, f_.surface, time_.value(), time_.timeIndex(), time_.deltaT());
 }
 
+std::string MpsSolver::writeLastGoodState()
+{
+    // A failure in the run's first step: the last good state is the start
+    // folder itself, which stays byte for byte as it was.
+    if (steps_ == 0)
+        return "\n  The last good state is the start time " + time_.startTimeName() + ", left unchanged.";
+    writeState(lastGood_, lastGoodSurface_, lastGoodTime_, lastGoodIndex_, lastGoodDeltaT_);
+    return "\n  The last good state was written to time " + time_.timeName(lastGoodTime_) + ".";
+}
+
 void MpsSolver::writeState(const Particles& P, const std::vector<char>& surface, double t, long index, double dt)
 {
     const std::string name = time_.timeName(t);
+    if (name == time_.startTimeName())
+        throw FoamError("Time " + timeName(t, 17) + " would be written as time folder '" + name +
+                        "', the start time of this run, which is never overwritten.\n  Raise timePrecision in "
+                        "system/controlDict, or start from another time.");
     const WriteFormat fmt = time_.writeFormat();
     const int prec = time_.writePrecision();
     writeTimeFolderAtomically(time_.caseDir(), name, [&](const std::string& dir) {

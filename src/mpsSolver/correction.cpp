@@ -68,8 +68,7 @@ void MpsSolver::checkSafetyLimits()
         os << "its speed " << std::sqrt(P.u[i] * P.u[i] + P.v[i] * P.v[i]) << " m/s exceeds maxSpeed "
            << settings_.maxSpeed << " m/s (system/mpsSolution.MPS.maxSpeed)";
     os << ".\n  Reduce deltaT (or maxCo), check the collision and pressure settings in system/mpsSolution.";
-    writeState(lastGood_, lastGoodSurface_, lastGoodTime_, lastGoodIndex_, lastGoodDeltaT_);
-    os << "\n  The last good state was written to time " << time_.timeName(lastGoodTime_) << ".";
+    os << writeLastGoodState();
     throw FoamError(os.str());
 }
 

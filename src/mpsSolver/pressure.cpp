@@ -12,6 +12,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <sstream>
 
 namespace mps {
 
@@ -96,15 +97,15 @@ void MpsSolver::solvePressure()
               << ", Final residual = " << lastSolve_.finalResidual << ", No Iterations " << lastSolve_.iterations
               << '\n';
     if (!lastSolve_.converged) {
+        // inf or NaN in, no convergence out: "raise maxIter" would be the wrong advice.
+        const std::string nonFinite = nonFiniteInPressureEquation();
+        if (!nonFinite.empty()) throw FoamError(nonFinite + writeLastGoodState());
         std::string msg = "Pressure solver " + lastSolve_.solver + " did not converge at time " + time_.timeName() +
                           ": final residual " + std::to_string(lastSolve_.finalResidual) + " after " +
                           std::to_string(lastSolve_.iterations) +
                           " iterations.\n  Raise solvers.p.maxIter, loosen tolerance, reduce deltaT or maxCo in "
                           "system/controlDict, or set solvers.p.onFailure warn in system/mpsSolution.";
-        if (settings_.stopOnSolverFailure || !sol_.allFinite()) {
-            writeState(lastGood_, lastGoodSurface_, lastGoodTime_, lastGoodIndex_, lastGoodDeltaT_);
-            throw FoamError(msg + "\n  The last good state was written to time " + time_.timeName(lastGoodTime_) + ".");
-        }
+        if (settings_.stopOnSolverFailure) throw FoamError(msg + writeLastGoodState());
         std::cout << "--> FOAM Warning: " << msg << '\n';
     }
     // Water cannot hold tension: a negative pressure is a surface particle the
@@ -112,6 +113,40 @@ void MpsSolver::solvePressure()
     const double floor = settings_.clampNegativePressure ? 0.0 : -std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) P.p[i] = std::max(sol_[static_cast<Eigen::Index>(i)], floor);
     setDummyPressure();
+}
+
+std::string MpsSolver::nonFiniteInPressureEquation() const
+{
+    const Particles& P = f_.particles;
+    const auto n = static_cast<Eigen::Index>(P.nUnknowns());
+    auto particle = [&](Eigen::Index i) {
+        return std::string(static_cast<std::size_t>(i) < P.nFluid ? "fluid" : "wall") + " particle " +
+               std::to_string(i);
+    };
+    std::ostringstream os;
+    os << "Non-finite values (inf or NaN) in the pressure equation at time " << time_.timeName() << ": ";
+    Eigen::Index bad = -1;
+    for (Eigen::Index i = 0; i < n && bad < 0; ++i)
+        if (!std::isfinite(rhs_[i])) bad = i;
+    if (bad >= 0) {
+        os << "the right-hand side of " << particle(bad) << " is " << rhs_[bad];
+    } else {
+        for (Eigen::Index i = 0; i < A_.outerSize() && bad < 0; ++i)
+            for (SparseMatrix::InnerIterator it(A_, i); it; ++it)
+                if (!std::isfinite(it.value())) bad = i;
+        if (bad >= 0) os << "the matrix row of " << particle(bad) << " has a non-finite coefficient";
+    }
+    if (bad < 0) {
+        for (Eigen::Index i = 0; i < n && bad < 0; ++i)
+            if (!std::isfinite(sol_[i])) bad = i;
+        if (bad < 0) return "";
+        os << "the solution is " << sol_[bad] << " at " << particle(bad)
+           << " (the matrix is singular or too badly conditioned for solver " << lastSolve_.solver << ")";
+    }
+    os << ".\n  This is not a convergence problem (more iterations will not help): the velocities or positions "
+          "the step worked on are not finite. Check the fields of the start time "
+       << time_.startTimeName() << " (U, positions, p) for inf or nan; if the run was diverging, reduce deltaT or maxCo.";
+    return os.str();
 }
 
 void MpsSolver::setDummyPressure()

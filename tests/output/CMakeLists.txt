@@ -23,3 +23,7 @@ mps_output_test(vtkWrite)
 mps_output_test(restart)
 mps_output_test(interrupt)
 mps_output_test(paraview)
+
+# Run control and data safety: the start folder on failures, restart names,
+# runTimeModifiable with a broken controlDict, the log of a killed run, progress lines.
+mps_output_test(runSafety)

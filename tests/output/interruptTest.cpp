@@ -1,5 +1,6 @@
 // Interruption: SIGTERM/SIGINT finish the current step, write it (time
-// folder, VTK file, .pvd entry) and stop with a message and exit code 0;
+// folder, VTK file, .pvd entry) and stop with a message and the shell's exit
+// status for the signal, 128 + N (143, 130), so scripts see the interruption;
 // kill -9 at random moments, writes included, leaves only complete time
 // folders and a readable .pvd, and startFrom latestTime carries on.
 
@@ -51,7 +52,8 @@ void expectConsistentSeries(const Case& c, bool purged = false)
 std::string stopMessageTime(const std::string& log, int sig)
 {
     std::smatch m;
-    std::regex re("Signal " + std::to_string(sig) + " received: wrote time ([^ ]+) and stopped");
+    std::regex re("Signal " + std::to_string(sig) + " \\(SIG" + (sig == SIGTERM ? "TERM" : "INT") +
+                  "\\) received: wrote time ([^ ]+) and stopped; exit status " + std::to_string(128 + sig));
     return std::regex_search(log, m, re) ? std::string(m[1]) : "";
 }
 
@@ -64,7 +66,7 @@ void stopWith(int sig)
     pid_t pid = spawnSolver(c, "log.mpsSloshingFoam");
     ASSERT_TRUE(waitForSteps(c, "log.mpsSloshingFoam", 25, pid)) << readText(c / "log.mpsSloshingFoam");
     kill(pid, sig);
-    ASSERT_EQ(waitChild(pid), 0);
+    ASSERT_EQ(waitChild(pid), 128 + sig) << "documented: 130 for SIGINT, 143 for SIGTERM";
 
     const std::string log = readText(c / "log.mpsSloshingFoam");
     const std::string t = stopMessageTime(log, sig);

@@ -128,7 +128,7 @@ TEST(Restart, AfterASignalTheWriteScheduleAndTheFieldsContinue)
     pid_t pid = spawnSolver(b, "log.mpsSloshingFoam");
     ASSERT_TRUE(waitForSteps(b, "log.mpsSloshingFoam", 30, pid));
     kill(pid, SIGTERM);
-    ASSERT_EQ(waitChild(pid), 0);
+    ASSERT_EQ(waitChild(pid), 128 + SIGTERM);
     const auto stopped = timeNames(b);
     ASSERT_GE(stopped.size(), 2u);
     b.set("startFrom=latestTime");

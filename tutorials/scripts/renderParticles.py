@@ -1,8 +1,10 @@
+#!/usr/bin/env python3
 """Renders a case's particles at one time to a PNG with ParaView.
 
     pvbatch renderParticles.py CASE TIME OUTPUT.png [FIELD] [--size WxH]
     (or tutorials/scripts/pvbatchRun renderParticles.py ..., which finds
-    ParaView's Python modules and a display)
+    ParaView's Python modules and a display; run directly, as
+    tutorials/scripts/renderParticles.py ..., the script does that itself)
 
 CASE is a case directory with VTK/<case>.pvd (the vtkWrite function object),
 TIME a time value ("latest" for the last one; the nearest written time is
@@ -14,6 +16,16 @@ import glob
 import os
 import re
 import sys
+
+try:
+    import paraview.simple  # noqa: F401
+except ImportError:
+    # Run by a plain python3: start again under pvbatch, through pvbatchRun.
+    if __name__ == "__main__" and not os.environ.get("MPS_PVBATCH_REEXEC"):
+        os.environ["MPS_PVBATCH_REEXEC"] = "1"
+        run = os.path.join(os.path.dirname(os.path.abspath(__file__)), "pvbatchRun")
+        os.execv(run, [run, os.path.abspath(__file__)] + sys.argv[1:])
+    sys.exit("renderParticles.py: no ParaView Python modules here: run it with pvbatch or tutorials/scripts/pvbatchRun")
 
 from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, GetScalarBar, PVDReader, SaveScreenshot,
                              Show, Text, Threshold, UpdatePipeline)

@@ -1,3 +1,4 @@
+#!/usr/bin/env python3
 """Accuracy against cost for the dam break (see Allrun): reads cases/*/log.mpsSloshingFoam
 and the front files, writes cost.csv and cost.png."""
 import glob
@@ -5,18 +6,21 @@ import os
 import re
 import sys
 
-import matplotlib
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "koshizukaOka2D"))
+import plotFront  # noqa: E402  (it makes sure this Python has matplotlib)
+
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "koshizukaOka2D"))
-import plotFront  # noqa: E402
-
 
 def log_figures(case):
     text = open(os.path.join(case, "log.mpsSloshingFoam")).read()
+    if not re.search(r"^End$", text, re.M):
+        print(f"plotCost.py: skipping {os.path.basename(case)}: its run did not finish (see its log.mpsSloshingFoam)")
+        return None
     wall = float(re.search(r"WallTime = ([0-9.eE+-]+) s", text).group(1))
     steps, iters = re.search(r"Steps (\d+), mean PPE iterations ([0-9.eE+-]+)", text).groups()
     solve = float(re.search(r"PPE solve\s+([0-9.]+)", text).group(1))
@@ -30,7 +34,10 @@ def main():
     for case in sorted(glob.glob(os.path.join(HERE, "cases", "*"))):
         if not os.path.exists(os.path.join(case, "log.mpsSloshingFoam")):
             continue
-        wall, steps, iters, solve, nfluid = log_figures(case)
+        figures = log_figures(case)
+        if figures is None:
+            continue
+        wall, steps, iters, solve, nfluid = figures
         T, Z = plotFront.front(case)
         rows.append((os.path.basename(case), nfluid, steps, wall, solve, iters, plotFront.rms(T, Z, Te, Ze)))
     with open(os.path.join(HERE, "cost.csv"), "w") as f:
@@ -41,6 +48,9 @@ def main():
         print("%-28s %6d fluid %5d steps %8.1f s wall %8.1f s solve %6.1f it  RMS %.3f" % r)
     res = sorted([r for r in rows if r[0].startswith("L")], key=lambda r: r[1])
     sol = [r for r in rows if r[0].startswith("solver")]
+    if not res or not sol:
+        sys.exit("plotCost.py: no finished spacing or solver cases in " + os.path.join(HERE, "cases") +
+                 ": run ./Allrun first")
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4))
     a.plot([r[3] for r in res], [r[6] for r in res], "o-")
     for r in res:

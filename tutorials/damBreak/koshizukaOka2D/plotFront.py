@@ -1,3 +1,4 @@
+#!/usr/bin/env python3
 """Surge front of the dam break against Koshizuka & Oka (1996).
 
 usage: plotFront.py OUTPUT.png CASE [CASE ...]
@@ -10,7 +11,33 @@ import glob
 import os
 import sys
 
-import matplotlib
+
+def use_python_with(*modules, required=True):
+    """Makes the running script run under a Python 3 that has `modules`.
+
+    The first python3 on PATH (a pyenv one, say) may lack numpy or
+    matplotlib, which Debian installs for /usr/bin/python3: the script is then
+    started again with that one. Without any, exits with the install line
+    (or, with required=False, returns False).
+    """
+    import importlib.util
+    missing = [m for m in modules if importlib.util.find_spec(m) is None]
+    if not missing:
+        return True
+    system = "/usr/bin/python3"
+    if (os.path.exists(system) and os.path.realpath(sys.executable) != os.path.realpath(system)
+            and not os.environ.get("MPS_PYTHON_REEXEC")):
+        os.environ["MPS_PYTHON_REEXEC"] = "1"
+        os.execv(system, [system] + sys.argv)
+    if not required:
+        return False
+    sys.exit("{}: needs {} (not in {}): sudo apt-get install {}".format(
+        os.path.basename(sys.argv[0]), ", ".join(missing), sys.executable,
+        " ".join("python3-" + m for m in missing)))
+
+
+use_python_with("matplotlib")
+import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
@@ -36,6 +63,9 @@ def front(case):
         cols = line.split()
         Z.append(float(cols[2]))
         T.append(float(cols[3]))
+    if not T or T[-1] < T_MAX:
+        sys.exit(f"plotFront: case {case} reaches only T = {T[-1] if T else 0:.3g} ({files[0]}); "
+                 f"the front RMS needs T up to {T_MAX}: run the case longer (endTime)")
     return T, Z
 
 
@@ -53,6 +83,8 @@ def rms(T, Z, Te, Ze):
 
 
 def main():
+    if len(sys.argv) < 3 or sys.argv[1].startswith("-"):
+        sys.exit(__doc__)
     out, cases = sys.argv[1], sys.argv[2:]
     Te, Ze = experiment()
     fig, ax = plt.subplots(figsize=(6, 4.5))

@@ -1,3 +1,4 @@
+#!/usr/bin/env python3
 """How the spurious-oscillation index of P3 depends on its definition.
 
 usage: oscillationStudy.py CASE [CASE ...]

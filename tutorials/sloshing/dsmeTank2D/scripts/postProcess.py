@@ -1,3 +1,4 @@
+#!/usr/bin/env python3
 """Table and figures of the DSME method comparison (run by ../Allrun).
 
     python3 scripts/postProcess.py --cases traditional MPS-MST MPS-MST-MFS \
@@ -17,6 +18,9 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpsPost  # noqa: E402
+
+if "--plots" in sys.argv:
+    mpsPost.use_python_with("matplotlib", required=False)
 
 MODELS = {
     "traditional": ("numberDensity", "numberDensity"),

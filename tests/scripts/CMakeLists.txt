@@ -1,0 +1,9 @@
+# Script tests: etc/RunFunctions (Allrun status lines, how runApplication
+# reports a run's end) and the tutorials' Python post-processing scripts.
+
+add_test(NAME scripts_runFunctions
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctionsTest.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE_DIR:mpsSloshingFoam>)
+set_tests_properties(scripts_runFunctions PROPERTIES LABELS scripts TIMEOUT 120)
+
+add_test(NAME scripts_python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pythonScriptsTest.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(scripts_python PROPERTIES LABELS scripts TIMEOUT 120)
