@@ -14,3 +14,6 @@ mps_core_test(solverModelTests)
 mps_core_test(hydrostaticTests)
 mps_core_test(damBreakTests)
 mps_core_test(linearSolverTests)
+
+# Non-finite values in the pressure equation are reported as such.
+mps_core_test(nonFinitePressureTests)
