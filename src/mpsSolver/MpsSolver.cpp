@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <iostream>
 
 namespace mps {
@@ -92,7 +93,9 @@ void MpsSolver::setDeltaT()
     if (time_.adjustTimeStep()) {
         double umax = maxSpeed();
         double dt = time_.maxDeltaT();
-        if (umax > 0) dt = std::min(dt, time_.maxCo() * params_.l0 / umax);
+        // An infinite speed would give a zero step (time standing still); the
+        // step then stops on the non-finite value instead.
+        if (umax > 0 && std::isfinite(umax)) dt = std::min(dt, time_.maxCo() * params_.l0 / umax);
         // Growth is limited as in OpenFOAM so one calm step cannot jump Δt.
         dt = std::min(dt, 1.2 * time_.deltaT());
         time_.setDeltaT(dt);
@@ -182,13 +185,34 @@ void MpsSolver::rebuildIfMovedTooFar()
     const auto& bx = f_.neighbours.builtX();
     const auto& by = f_.neighbours.builtY();
     double m2 = 0;
-#pragma omp parallel for reduction(max : m2)
+    long nonFinite = 0;
+#pragma omp parallel for reduction(max : m2) reduction(+ : nonFinite)
     for (std::size_t i = 0; i < P.size(); ++i) {
         double dx = P.x[i] - bx[i], dy = P.y[i] - by[i];
-        m2 = std::max(m2, dx * dx + dy * dy);
+        const double d2 = dx * dx + dy * dy;
+        if (std::isfinite(d2)) m2 = std::max(m2, d2);
+        else ++nonFinite;
     }
+    if (nonFinite) throw FoamError(nonFinitePositions() + writeLastGoodState());
     double half = 0.5 * settings_.neighbourSkin * params_.l0;
     if (m2 > half * half) searchNeighbours();
+}
+
+std::string MpsSolver::nonFinitePositions() const
+{
+    // The particle rebuildIfMovedTooFar counted: its move is not a finite number.
+    const Particles& P = f_.particles;
+    const auto& bx = f_.neighbours.builtX();
+    const auto& by = f_.neighbours.builtY();
+    std::size_t i = 0;
+    auto moved2 = [&](std::size_t k) { return (P.x[k] - bx[k]) * (P.x[k] - bx[k]) + (P.y[k] - by[k]) * (P.y[k] - by[k]); };
+    while (i + 1 < P.size() && std::isfinite(moved2(i))) ++i;
+    std::ostringstream os;
+    os << "Non-finite values (inf or NaN): the position of " << (i < P.nFluid ? "fluid" : "boundary")
+       << " particle " << i << " is (" << P.x[i] << ' ' << P.y[i] << ") after the explicit step at time "
+       << time_.timeName() << ", its velocity (" << P.u[i] << ' ' << P.v[i] << ").\n  Check the fields of the "
+       << "start time " << time_.startTimeName() << " (U, positions) for inf or nan.";
+    return os.str();
 }
 
 void MpsSolver::computeNumberDensity()

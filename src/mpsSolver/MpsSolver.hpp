@@ -102,6 +102,8 @@ private:
     std::string writeLastGoodState();
     // What in the pressure equation is inf or NaN ("" when all is finite).
     std::string nonFiniteInPressureEquation() const;
+    // The first particle whose position is inf or NaN, for the error message.
+    std::string nonFinitePositions() const;
 
     Time& time_;
     PhysicalProperties phys_;

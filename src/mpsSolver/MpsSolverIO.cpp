@@ -141,6 +141,9 @@ std::string MpsSolver::writeLastGoodState()
     // folder itself, which stays byte for byte as it was.
     if (steps_ == 0)
         return "\n  The last good state is the start time " + time_.startTimeName() + ", left unchanged.";
+    if (time_.timeName(lastGoodTime_) == time_.startTimeName())
+        return "\n  The last good state has the start time's folder name " + time_.startTimeName() +
+               " and was not written: the start folder is never overwritten.";
     writeState(lastGood_, lastGoodSurface_, lastGoodTime_, lastGoodIndex_, lastGoodDeltaT_);
     return "\n  The last good state was written to time " + time_.timeName(lastGoodTime_) + ".";
 }
@@ -148,10 +151,13 @@ std::string MpsSolver::writeLastGoodState()
 void MpsSolver::writeState(const Particles& P, const std::vector<char>& surface, double t, long index, double dt)
 {
     const std::string name = time_.timeName(t);
-    if (name == time_.startTimeName())
-        throw FoamError("Time " + timeName(t, 17) + " would be written as time folder '" + name +
-                        "', the start time of this run, which is never overwritten.\n  Raise timePrecision in "
-                        "system/controlDict, or start from another time.");
+    if (name == time_.startTimeName()) {
+        std::ostringstream os;
+        os << "Time " << std::setprecision(17) << t << " would be written as time folder '" << name
+           << "', the start time of this run, which is never overwritten: the time names cannot tell them apart."
+              "\n  Raise timePrecision or deltaT in system/controlDict, or start from another time.";
+        throw FoamError(os.str());
+    }
     const WriteFormat fmt = time_.writeFormat();
     const int prec = time_.writePrecision();
     writeTimeFolderAtomically(time_.caseDir(), name, [&](const std::string& dir) {

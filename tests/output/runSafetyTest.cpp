@@ -101,6 +101,24 @@ TEST(StartFolder, FailureInTheFirstStepOfARestartLeavesTheRestartTimeUntouched)
     expectFirstStepFailureKeepsStart(c, "0.004", "did not converge");
 }
 
+TEST(StartFolder, AWriteWithTheStartFoldersNameIsRefused)
+{
+    // Times below 1e-12 are all named 0: the first write would replace 0/.
+    Case c("startNameClash", 5e-13, 1);
+    c.set("deltaT=1e-13, adjustTimeStep=no, writeControl=timeStep, writeInterval=1");
+    c.generate();
+    const auto before = snapshot(c / "0");
+    ASSERT_EQ(runSolver(c, "log.fail"), 1) << readText(c / "log.fail");
+    const std::string log = readText(c / "log.fail");
+    EXPECT_NE(log.find("Time 1e-13 would be written as time folder '0', the start time of this run, which is never "
+                       "overwritten"),
+              std::string::npos)
+        << fatalMessage(log);
+    EXPECT_TRUE(snapshot(c / "0") == before) << "the start folder was rewritten";
+    EXPECT_EQ(timeNames(c), std::vector<std::string>{"0"});
+    EXPECT_TRUE(hiddenEntries(c).empty());
+}
+
 TEST(StartFolder, InfInTheStartVelocityIsNotCalledNonConvergence)
 {
     // Whether the field check at start-up or the pressure equation catches
@@ -131,6 +149,26 @@ TEST(Restart, BinaryRestartNamesItsTimesCleanly)
                                                       "0.007", "0.008"}));
     EXPECT_TRUE(snapshot(c / "0.005") == start) << "the restart rewrote its start time";
     EXPECT_EQ(readText(c / "log.restart").find("Increased the timePrecision"), std::string::npos);
+}
+
+TEST(Restart, AnInfiniteVelocityMakesNoNearDuplicateOfTheRestartTime)
+{
+    // An infinite speed gave a zero step: time stood still, the precision
+    // was raised to 17 digits and the failure wrote 0.0050000000000000001
+    // next to 0.005.
+    Case c("infRestart", 0.005, 0.005);
+    c.set("writeFormat=ascii");
+    c.generate();
+    ASSERT_EQ(runSolver(c), 0) << readText(c / "log.mpsSloshingFoam");
+    replaceFirstVector(c, "0.005/U", "(inf 0 0)");
+    c.set("startFrom=latestTime, endTime=0.01, writeFormat=binary");
+    const auto start = snapshot(c / "0.005");
+    ASSERT_EQ(runSolver(c, "log.restart"), 1);
+    const std::string log = readText(c / "log.restart");
+    EXPECT_EQ(timeNames(c), (std::vector<std::string>{"0", "0.005"}));
+    EXPECT_EQ(log.find("Increased the timePrecision"), std::string::npos) << fatalMessage(log);
+    EXPECT_EQ(log.find("Raise solvers.p.maxIter"), std::string::npos) << fatalMessage(log);
+    EXPECT_TRUE(snapshot(c / "0.005") == start);
 }
 
 TEST(RunTimeModifiable, ABrokenControlDictIsAWarningAndTheRunGoesOn)
