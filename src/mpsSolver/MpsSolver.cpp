@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <iostream>
+#include <sstream>
 
 namespace mps {
 
@@ -205,7 +205,10 @@ std::string MpsSolver::nonFinitePositions() const
     const auto& bx = f_.neighbours.builtX();
     const auto& by = f_.neighbours.builtY();
     std::size_t i = 0;
-    auto moved2 = [&](std::size_t k) { return (P.x[k] - bx[k]) * (P.x[k] - bx[k]) + (P.y[k] - by[k]) * (P.y[k] - by[k]); };
+    auto moved2 = [&](std::size_t k) {
+        const double dx = P.x[k] - bx[k], dy = P.y[k] - by[k];
+        return dx * dx + dy * dy;
+    };
     while (i + 1 < P.size() && std::isfinite(moved2(i))) ++i;
     std::ostringstream os;
     os << "Non-finite values (inf or NaN): the position of " << (i < P.nFluid ? "fluid" : "boundary")

@@ -115,6 +115,26 @@ void MpsSolver::solvePressure()
     setDummyPressure();
 }
 
+namespace {
+
+// First index of a non-finite entry (-1 when all are finite).
+Eigen::Index firstNonFinite(const Eigen::VectorXd& v, Eigen::Index n)
+{
+    for (Eigen::Index i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) return i;
+    return -1;
+}
+
+Eigen::Index firstNonFiniteRow(const SparseMatrix& A)
+{
+    for (Eigen::Index i = 0; i < A.outerSize(); ++i)
+        for (SparseMatrix::InnerIterator it(A, i); it; ++it)
+            if (!std::isfinite(it.value())) return i;
+    return -1;
+}
+
+} // namespace
+
 std::string MpsSolver::nonFiniteInPressureEquation() const
 {
     const Particles& P = f_.particles;
@@ -125,27 +145,21 @@ std::string MpsSolver::nonFiniteInPressureEquation() const
     };
     std::ostringstream os;
     os << "Non-finite values (inf or NaN) in the pressure equation at time " << time_.timeName() << ": ";
-    Eigen::Index bad = -1;
-    for (Eigen::Index i = 0; i < n && bad < 0; ++i)
-        if (!std::isfinite(rhs_[i])) bad = i;
-    if (bad >= 0) {
-        os << "the right-hand side of " << particle(bad) << " is " << rhs_[bad];
-    } else {
-        for (Eigen::Index i = 0; i < A_.outerSize() && bad < 0; ++i)
-            for (SparseMatrix::InnerIterator it(A_, i); it; ++it)
-                if (!std::isfinite(it.value())) bad = i;
-        if (bad >= 0) os << "the matrix row of " << particle(bad) << " has a non-finite coefficient";
+    const std::string notConvergence = ".\n  This is not a convergence problem (more iterations will not help): ";
+    const Eigen::Index b = firstNonFinite(rhs_, n), a = b < 0 ? firstNonFiniteRow(A_) : -1;
+    if (b >= 0 || a >= 0) {
+        if (b >= 0) os << "the right-hand side of " << particle(b) << " is " << rhs_[b];
+        else os << "the matrix row of " << particle(a) << " has a non-finite coefficient";
+        os << notConvergence << "the velocities or positions the step worked on are not finite. Check the fields "
+           << "of the start time " << time_.startTimeName()
+           << " (U, positions, p) for inf or nan; if the run was diverging, reduce deltaT or maxCo.";
+        return os.str();
     }
-    if (bad < 0) {
-        for (Eigen::Index i = 0; i < n && bad < 0; ++i)
-            if (!std::isfinite(sol_[i])) bad = i;
-        if (bad < 0) return "";
-        os << "the solution is " << sol_[bad] << " at " << particle(bad)
-           << " (the matrix is singular or too badly conditioned for solver " << lastSolve_.solver << ")";
-    }
-    os << ".\n  This is not a convergence problem (more iterations will not help): the velocities or positions "
-          "the step worked on are not finite. Check the fields of the start time "
-       << time_.startTimeName() << " (U, positions, p) for inf or nan; if the run was diverging, reduce deltaT or maxCo.";
+    const Eigen::Index x = firstNonFinite(sol_, n);
+    if (x < 0) return "";
+    os << "the solution is " << sol_[x] << " at " << particle(x) << notConvergence << "the matrix is singular or "
+       << "too badly conditioned for solver " << lastSolve_.solver
+       << ". Try solvers.p.solver CHOLMOD in system/mpsSolution, or reduce deltaT or maxCo.";
     return os.str();
 }
 
