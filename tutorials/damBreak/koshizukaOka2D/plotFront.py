@@ -12,28 +12,9 @@ import os
 import sys
 
 
-def use_python_with(*modules, required=True):
-    """Makes the running script run under a Python 3 that has `modules`.
-
-    The first python3 on PATH (a pyenv one, say) may lack numpy or
-    matplotlib, which Debian installs for /usr/bin/python3: the script is then
-    started again with that one. Without any, exits with the install line
-    (or, with required=False, returns False).
-    """
-    import importlib.util
-    missing = [m for m in modules if importlib.util.find_spec(m) is None]
-    if not missing:
-        return True
-    system = "/usr/bin/python3"
-    if (os.path.exists(system) and os.path.realpath(sys.executable) != os.path.realpath(system)
-            and not os.environ.get("MPS_PYTHON_REEXEC")):
-        os.environ["MPS_PYTHON_REEXEC"] = "1"
-        os.execv(system, [system] + sys.argv)
-    if not required:
-        return False
-    sys.exit("{}: needs {} (not in {}): sudo apt-get install {}".format(
-        os.path.basename(sys.argv[0]), ", ".join(missing), sys.executable,
-        " ".join("python3-" + m for m in missing)))
+sys.path.insert(0, os.path.join(os.environ.get("MPS_PROJECT_DIR") or os.path.join(
+    os.path.dirname(os.path.abspath(__file__)), "..", "..", ".."), "tutorials", "scripts"))
+from mpsPython import use_python_with  # noqa: E402
 
 
 use_python_with("matplotlib")
