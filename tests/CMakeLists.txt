@@ -17,3 +17,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/output/CMakeLists.txt)
   add_subdirectory(output)
 endif()
+# Fuzzing (libFuzzer targets for the dictionary and field-file readers).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/CMakeLists.txt)
+  add_subdirectory(fuzz)
+endif()

@@ -3,7 +3,9 @@
 #include "../dictionary/DictionaryParser.hpp"
 #include "../dictionary/Lexer.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -43,6 +45,10 @@ void finish(std::ofstream& os, const std::string& path)
     if (!os) throw FoamError("Error writing field file " + path + " (disk full?)");
 }
 
+// A uniform list "N{value}" costs memory without costing file size: bound N.
+constexpr long maxUniformItems = 10000000;
+constexpr long maxLabel = 2147483647;
+
 // A field file after its header: the format and the text position of the list.
 struct FieldFile {
     std::string path;
@@ -50,10 +56,24 @@ struct FieldFile {
     std::string className;
     WriteFormat format = WriteFormat::ascii;
     std::size_t pos = 0;
+    std::size_t listPos = 0;  // where the item count is
+    long declared = 0;
 
-    [[noreturn]] void fail(const std::string& what) const
+    int lineAt(std::size_t at) const
     {
-        throw FoamError("Cannot read field file " + path + ": " + what);
+        const std::string& t = s();
+        return 1 + static_cast<int>(std::count(t.begin(), t.begin() + static_cast<long>(std::min(at, t.size())), '\n'));
+    }
+    [[noreturn]] void failAt(std::size_t at, const std::string& what) const
+    {
+        throw FoamError("Cannot read field file " + path + ": " + what + "\n  at " + path + ":" +
+                        std::to_string(lineAt(at)));
+    }
+    [[noreturn]] void fail(const std::string& what) const { failAt(pos, what); }
+    [[noreturn]] void failCount(std::size_t found) const
+    {
+        failAt(listPos, "the list declares " + std::to_string(declared) + " items, found " +
+                            std::to_string(found) + "; correct the count before the list");
     }
     const std::string& s() const { return src->text; }
     void skipSpace()
@@ -72,21 +92,38 @@ struct FieldFile {
             }
         }
     }
-    void expect(char c)
+    bool at(char c)
     {
         skipSpace();
-        if (pos >= s().size() || s()[pos] != c) fail(std::string("expected '") + c + "' at byte " + std::to_string(pos));
+        return pos < s().size() && s()[pos] == c;
+    }
+    void expect(char c)
+    {
+        if (!at(c)) fail(std::string("expected '") + c + "'" + (pos < s().size() ? "" : ", found the end of the file"));
         ++pos;
     }
     double number()
     {
         skipSpace();
-        const char* b = s().c_str() + pos;
-        char* e = nullptr;
-        double v = std::strtod(b, &e);
-        if (e == b) fail("expected a number at byte " + std::to_string(pos));
-        pos += static_cast<std::size_t>(e - b);
+        // strtod needs a terminated string: copy the number's characters.
+        std::size_t e = pos;
+        while (e < s().size() && e - pos < 64 && (std::isalnum(static_cast<unsigned char>(s()[e])) ||
+                                                 s()[e] == '.' || s()[e] == '-' || s()[e] == '+'))
+            ++e;
+        std::string text = s().substr(pos, e - pos);
+        char* end = nullptr;
+        double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || end == text.c_str()) fail("expected a number");
+        pos += static_cast<std::size_t>(end - text.c_str());
         return v;
+    }
+    int label()
+    {
+        std::size_t start = pos;
+        double v = number();
+        if (v != std::floor(v) || v > maxLabel || v < -maxLabel - 1)
+            failAt(start, "expected an integer label (32-bit)");
+        return static_cast<int>(v);
     }
     template<class T> T raw()
     {
@@ -96,16 +133,38 @@ struct FieldFile {
         pos += sizeof(T);
         return v;
     }
+    // Binary lists: the declared items must fit in what is left of the file.
+    void requireBytes(std::size_t itemSize) const
+    {
+        std::size_t left = s().size() - pos;
+        if (static_cast<std::size_t>(declared) > left / itemSize)
+            failAt(listPos, "the list declares " + std::to_string(declared) + " items (" +
+                                std::to_string(itemSize) + " bytes each), but only " + std::to_string(left) +
+                                " bytes follow");
+    }
+    // Ascii lists: items up to ')', however many there are, then the count check.
+    template<class Item> void readItems(Item item)
+    {
+        std::size_t n = 0;
+        for (; !at(')'); ++n) {
+            if (pos >= s().size()) failAt(listPos, "the list is never closed with ')' (declares " +
+                                                       std::to_string(declared) + " items, found " +
+                                                       std::to_string(n) + ")");
+            item();
+        }
+        ++pos;
+        if (n != static_cast<std::size_t>(declared)) failCount(n);
+    }
 };
 
-FieldFile openField(const std::string& path, const std::string& expectedClass)
+FieldFile openField(const std::shared_ptr<const SourceFile>& src, const std::string& expectedClass)
 {
     FieldFile f;
-    f.path = path;
-    f.src = DictionaryParser::loadFile(path, path);
+    f.path = src->name;
+    f.src = src;
     Lexer lex(f.src);
     Token t = lex.next();
-    if (!(t.isWord() && t.text == "FoamFile")) f.fail("missing FoamFile header");
+    if (!(t.isWord() && t.text == "FoamFile")) f.failAt(t.begin, "missing FoamFile header");
     int depth = 0;
     std::size_t headerEnd = 0;
     for (Token k = lex.next(); k.kind != Token::Kind::End; k = lex.next()) {
@@ -115,25 +174,40 @@ FieldFile openField(const std::string& path, const std::string& expectedClass)
             break;
         }
     }
-    if (!headerEnd) f.fail("unterminated FoamFile header");
-    Dictionary header = Dictionary::readString(f.src->text.substr(0, headerEnd), path);
+    if (!headerEnd) f.failAt(t.begin, "unterminated FoamFile header");
+    Dictionary header = Dictionary::readString(f.src->text.substr(0, headerEnd), f.path);
     const Dictionary& ff = header.subDict("FoamFile");
     f.className = ff.get<std::string>("class");
     f.format = ff.getWordOf("format", {"ascii", "binary"}) == "binary" ? WriteFormat::binary : WriteFormat::ascii;
-    if (f.className != expectedClass) f.fail("class is " + f.className + ", expected " + expectedClass);
+    if (f.className != expectedClass) f.failAt(t.begin, "class is " + f.className + ", expected " + expectedClass);
     f.pos = headerEnd;
     return f;
 }
 
 // Reads "N" and then either "N{value}" (uniform) or the list opening; returns N.
-long listSize(FieldFile& f, bool& uniform)
+std::size_t listSize(FieldFile& f, bool& uniform)
 {
-    double n = f.number();
-    if (n < 0 || n != static_cast<long>(n)) f.fail("list size must be a non-negative integer");
     f.skipSpace();
-    uniform = f.pos < f.s().size() && f.s()[f.pos] == '{';
+    f.listPos = f.pos;
+    double n = f.number();
+    if (n < 0 || n != std::floor(n) || n > maxLabel) f.failAt(f.listPos, "list size must be a non-negative integer");
+    f.declared = static_cast<long>(n);
+    uniform = f.at('{');
+    if (uniform && f.declared > maxUniformItems)
+        f.failAt(f.listPos, "a uniform list N{value} may hold at most " + std::to_string(maxUniformItems) +
+                                " items, this one declares " + std::to_string(f.declared));
     f.expect(uniform ? '{' : '(');
-    return static_cast<long>(n);
+    return static_cast<std::size_t>(f.declared);
+}
+
+std::shared_ptr<const SourceFile> loadField(const std::string& path) { return DictionaryParser::loadFile(path, path); }
+
+std::shared_ptr<const SourceFile> textField(const std::string& name, const std::string& text)
+{
+    auto f = std::make_shared<SourceFile>();
+    f->name = name;
+    f->text = text;
+    return f;
 }
 
 } // namespace
@@ -195,71 +269,101 @@ void writeLabelField(const std::string& path, const FieldHeader& h, const std::v
     finish(os, path);
 }
 
-std::vector<double> readScalarField(const std::string& path)
+namespace {
+
+std::vector<double> scalarField(const std::shared_ptr<const SourceFile>& src)
 {
-    FieldFile f = openField(path, "scalarField");
+    FieldFile f = openField(src, "scalarField");
     bool uniform;
-    long n = listSize(f, uniform);
-    std::vector<double> v(static_cast<std::size_t>(n));
+    std::size_t n = listSize(f, uniform);
+    std::vector<double> v;
     if (uniform) {
-        double u = f.number();
+        v.assign(n, f.number());
         f.expect('}');
-        std::fill(v.begin(), v.end(), u);
-        return v;
+    } else if (f.format == WriteFormat::binary) {
+        f.requireBytes(sizeof(double));
+        v.resize(n);
+        for (auto& x : v) x = f.raw<double>();
+        f.expect(')');
+    } else {
+        f.readItems([&]() { v.push_back(f.number()); });
     }
-    for (auto& x : v) x = f.format == WriteFormat::binary ? f.raw<double>() : f.number();
-    f.expect(')');
     return v;
 }
 
-void readVectorField(const std::string& path, std::vector<double>& x, std::vector<double>& y)
+void vectorField(const std::shared_ptr<const SourceFile>& src, std::vector<double>& x, std::vector<double>& y)
 {
-    FieldFile f = openField(path, "vectorField");
+    FieldFile f = openField(src, "vectorField");
     bool uniform;
-    long n = listSize(f, uniform);
-    x.assign(static_cast<std::size_t>(n), 0.0);
-    y.assign(static_cast<std::size_t>(n), 0.0);
-    auto one = [&](std::size_t i) {
-        if (f.format == WriteFormat::binary && !uniform) {
-            x[i] = f.raw<double>();
-            y[i] = f.raw<double>();
-            f.raw<double>();
-        } else {
-            f.expect('(');
-            x[i] = f.number();
-            y[i] = f.number();
-            f.number();
-            f.expect(')');
-        }
+    std::size_t n = listSize(f, uniform);
+    x.clear();
+    y.clear();
+    auto one = [&]() {
+        f.expect('(');
+        x.push_back(f.number());
+        y.push_back(f.number());
+        f.number();
+        f.expect(')');
     };
     if (uniform) {
-        one(0);
+        one();
         f.expect('}');
-        for (std::size_t i = 1; i < x.size(); ++i) {
-            x[i] = x[0];
-            y[i] = y[0];
+        x.assign(n, x[0]);
+        y.assign(n, y[0]);
+    } else if (f.format == WriteFormat::binary) {
+        f.requireBytes(3 * sizeof(double));
+        for (std::size_t i = 0; i < n; ++i) {
+            x.push_back(f.raw<double>());
+            y.push_back(f.raw<double>());
+            f.raw<double>();
         }
-        return;
+        f.expect(')');
+    } else {
+        f.readItems(one);
     }
-    for (std::size_t i = 0; i < x.size(); ++i) one(i);
-    f.expect(')');
 }
 
-std::vector<int> readLabelField(const std::string& path)
+std::vector<int> labelField(const std::shared_ptr<const SourceFile>& src)
 {
-    FieldFile f = openField(path, "labelField");
+    FieldFile f = openField(src, "labelField");
     bool uniform;
-    long n = listSize(f, uniform);
-    std::vector<int> v(static_cast<std::size_t>(n));
+    std::size_t n = listSize(f, uniform);
+    std::vector<int> v;
     if (uniform) {
-        int u = static_cast<int>(f.number());
+        v.assign(n, f.label());
         f.expect('}');
-        std::fill(v.begin(), v.end(), u);
-        return v;
+    } else if (f.format == WriteFormat::binary) {
+        f.requireBytes(sizeof(std::int32_t));
+        v.resize(n);
+        for (auto& l : v) l = f.raw<std::int32_t>();
+        f.expect(')');
+    } else {
+        f.readItems([&]() { v.push_back(f.label()); });
     }
-    for (auto& l : v) l = f.format == WriteFormat::binary ? f.raw<std::int32_t>() : static_cast<int>(f.number());
-    f.expect(')');
     return v;
+}
+
+} // namespace
+
+std::vector<double> readScalarField(const std::string& path) { return scalarField(loadField(path)); }
+void readVectorField(const std::string& path, std::vector<double>& x, std::vector<double>& y)
+{
+    vectorField(loadField(path), x, y);
+}
+std::vector<int> readLabelField(const std::string& path) { return labelField(loadField(path)); }
+
+std::vector<double> parseScalarField(const std::string& name, const std::string& text)
+{
+    return scalarField(textField(name, text));
+}
+void parseVectorField(const std::string& name, const std::string& text, std::vector<double>& x,
+                      std::vector<double>& y)
+{
+    vectorField(textField(name, text), x, y);
+}
+std::vector<int> parseLabelField(const std::string& name, const std::string& text)
+{
+    return labelField(textField(name, text));
 }
 
 } // namespace mps

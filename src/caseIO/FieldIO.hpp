@@ -31,4 +31,10 @@ std::vector<double> readScalarField(const std::string& path);
 void readVectorField(const std::string& path, std::vector<double>& x, std::vector<double>& y);
 std::vector<int> readLabelField(const std::string& path);
 
+// The same readers on text already in memory; name is what errors call it.
+std::vector<double> parseScalarField(const std::string& name, const std::string& text);
+void parseVectorField(const std::string& name, const std::string& text, std::vector<double>& x,
+                      std::vector<double>& y);
+std::vector<int> parseLabelField(const std::string& name, const std::string& text);
+
 } // namespace mps

@@ -1,7 +1,10 @@
 #include "Dictionary.hpp"
 #include "DictionaryParser.hpp"
 
+#include "InputLimits.hpp"
+
 #include <algorithm>
+#include <cctype>
 #include <iomanip>
 #include <sstream>
 
@@ -9,11 +12,109 @@ namespace mps {
 
 // ---- Entry -----------------------------------------------------------------
 
+namespace {
+
+// The pattern as an error message quotes it: long ones are cut.
+std::string shownPattern(const std::string& p)
+{
+    return p.size() <= 60 ? p : p.substr(0, 60) + "...";
+}
+
+// A counted repetition "{n}", "{n,}" or "{n,m}" at p[i]: how many copies of
+// its atom the compiler makes. Moves i to the closing '}'.
+std::size_t repetitionCopies(const std::string& p, std::size_t& i)
+{
+    std::size_t copies = 0, cap = limits::maxPatternStates + 1;
+    auto number = [&]() {
+        std::size_t n = 0;
+        while (i < p.size() && std::isdigit(static_cast<unsigned char>(p[i])))
+            n = std::min(cap, n * 10 + static_cast<std::size_t>(p[i++] - '0'));
+        return n;
+    };
+    ++i;
+    copies = number();
+    if (i < p.size() && p[i] == ',') {
+        ++i;
+        copies = std::max(copies + 1, number());
+    }
+    return std::max<std::size_t>(copies, 1);
+}
+
+// Index of the ']' closing the bracket expression opened at p[i] ("[]a]",
+// "[^]a]" and "[[:alpha:]]" included); p.size() when unterminated.
+std::size_t bracketEnd(const std::string& p, std::size_t i)
+{
+    std::size_t j = i + 1;
+    if (j < p.size() && p[j] == '^') ++j;
+    if (j < p.size() && p[j] == ']') ++j;
+    while (j < p.size() && p[j] != ']') {
+        if (p[j] == '[' && j + 1 < p.size() && (p[j + 1] == ':' || p[j + 1] == '.' || p[j + 1] == '=')) {
+            std::size_t close = p.find(std::string(1, p[j + 1]) + "]", j + 2);
+            j = close == std::string::npos ? p.size() : close + 2;
+        } else {
+            ++j;
+        }
+    }
+    return j;
+}
+
+} // namespace
+
+std::string patternComplexity(const std::string& pattern)
+{
+    // std::regex compiles recursively (one level per group and per term) and
+    // copies the atom of every counted repetition: bound all three.
+    using namespace limits;
+    if (pattern.size() > maxPatternLength)
+        return "it is " + std::to_string(pattern.size()) + " characters long (the limit is " +
+               std::to_string(maxPatternLength) + ")";
+    std::vector<std::size_t> outer;  // states before each open group
+    std::size_t states = 0, last = 1;  // so far; of the last atom
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        char c = pattern[i];
+        if (c == '(') {
+            outer.push_back(states);
+            states = 0;
+            if (outer.size() > static_cast<std::size_t>(maxPatternNesting))
+                return "its groups are nested more than " + std::to_string(maxPatternNesting) + " deep";
+            continue;
+        }
+        if (c == ')' && !outer.empty()) {
+            last = states + 1;
+            states = outer.back() + last;
+            outer.pop_back();
+        } else if (c == '{') {
+            std::size_t copies = repetitionCopies(pattern, i);
+            states += last * (copies - 1);
+            last *= copies;
+        } else if (c == '*' || c == '+' || c == '?' || c == '|') {
+            ++states;
+        } else {
+            if (c == '\\') ++i;
+            if (c == '[') i = bracketEnd(pattern, i);
+            ++states;
+            last = 1;
+        }
+        if (states > maxPatternStates || last > maxPatternStates)
+            return "it expands to more than " + std::to_string(maxPatternStates) +
+                   " states (counted repetitions such as {100} multiply)";
+    }
+    return "";
+}
+
 std::regex keywordRegex(const std::string& pattern)
 {
-    if (pattern.compare(0, 4, "(?i)") == 0)
-        return std::regex(pattern.substr(4), std::regex::extended | std::regex::icase);
-    return std::regex(pattern, std::regex::extended);
+    if (std::string why = patternComplexity(pattern); !why.empty())
+        throw std::length_error("the pattern is too complex: " + why);
+    bool icase = pattern.compare(0, 4, "(?i)") == 0;
+    auto flags = std::regex::extended;
+    if (icase) flags |= std::regex::icase;
+#ifdef __GLIBCXX__
+    // libstdc++'s breadth-first matcher: no backtracking, so "(a*)*b" cannot
+    // take exponential time, and no recursion per character of the key.
+    flags |= std::regex_constants::__polynomial;
+#endif
+    return std::regex(icase ? pattern.substr(4) : pattern, flags);
 }
 
 Entry::Entry(Token keyword, bool pattern) : keyword_(std::move(keyword)), pattern_(pattern)
@@ -21,9 +122,13 @@ Entry::Entry(Token keyword, bool pattern) : keyword_(std::move(keyword)), patter
     if (pattern_) {
         try {
             regex_ = keywordRegex(keyword_.text);
+        } catch (const std::length_error& err) {
+            throw FoamError("Regular-expression keyword \"" + shownPattern(keyword_.text) + "\" refused: " +
+                            err.what() + "\n  at " + keyword_.where() +
+                            "\n  Simplify the pattern, or write the keywords it stands for one by one.");
         } catch (const std::regex_error& err) {
-            throw FoamError("Invalid regular-expression keyword \"" + keyword_.text + "\": " + err.what() +
-                            "\n  at " + keyword_.where());
+            throw FoamError("Invalid regular-expression keyword \"" + shownPattern(keyword_.text) + "\": " +
+                            err.what() + "\n  at " + keyword_.where());
         }
     }
 }
@@ -31,6 +136,17 @@ Entry::Entry(Token keyword, bool pattern) : keyword_(std::move(keyword)), patter
 bool Entry::matches(const std::string& key) const
 {
     return pattern_ ? std::regex_match(key, regex_) : key == keyword_.text;
+}
+
+void Entry::replaceValue(Entry&& e)
+{
+    keyword_ = std::move(e.keyword_);
+    regex_ = std::move(e.regex_);
+    dict_ = std::move(e.dict_);
+    tokens_ = std::move(e.tokens_);
+    valueBegin_ = e.valueBegin_;
+    valueEnd_ = e.valueEnd_;
+    entryEnd_ = e.entryEnd_;
 }
 
 std::string Entry::path() const
@@ -56,7 +172,7 @@ Dictionary::Dictionary(std::string name, const Dictionary* parent) : name_(std::
 
 Dictionary::Dictionary(Dictionary&& o) noexcept
     : name_(std::move(o.name_)), parent_(o.parent_), entries_(std::move(o.entries_)),
-      source_(std::move(o.source_)), line_(o.line_), closeBrace_(o.closeBrace_),
+      index_(std::move(o.index_)), patterns_(std::move(o.patterns_)), source_(std::move(o.source_)), line_(o.line_), closeBrace_(o.closeBrace_),
       absentSubDicts_(std::move(o.absentSubDicts_))
 {
     reparentChildren();
@@ -67,6 +183,8 @@ Dictionary& Dictionary::operator=(Dictionary&& o) noexcept
     name_ = std::move(o.name_);
     parent_ = o.parent_;
     entries_ = std::move(o.entries_);
+    index_ = std::move(o.index_);
+    patterns_ = std::move(o.patterns_);
     source_ = std::move(o.source_);
     line_ = o.line_;
     closeBrace_ = o.closeBrace_;
@@ -113,10 +231,9 @@ const Entry* Dictionary::find(const std::string& key) const
 {
     // Literal keyword first, patterns included (OpenFOAM's hashed lookup), so
     // "div(phi,U)" finds a quoted "div(phi,U)" that as a regex would not match it.
-    for (const auto& e : entries_)
-        if (e->keyword() == key) return e.get();
-    for (auto it = entries_.rbegin(); it != entries_.rend(); ++it)
-        if ((*it)->isPattern() && (*it)->matches(key)) return it->get();
+    if (auto it = index_.find(key); it != index_.end()) return it->second.front();
+    for (auto it = patterns_.rbegin(); it != patterns_.rend(); ++it)
+        if ((*it)->matches(key)) return *it;
     return nullptr;
 }
 
@@ -231,22 +348,41 @@ std::vector<std::string> Dictionary::keys() const
     return k;
 }
 
-Entry& Dictionary::add(std::unique_ptr<Entry> e)
+Entry& Dictionary::append(std::unique_ptr<Entry> e)
 {
     e->owner_ = this;
     if (e->dict_) e->dict_->parent_ = this;
-    for (auto& old : entries_) {
-        if (old->keyword() != e->keyword() || old->isPattern() != e->isPattern()) continue;
-        if (old->isDict() && e->isDict()) {
-            for (auto& sub : e->dict_->entries_) old->dict_->add(std::move(sub));
-            old->dict_->closeBrace_ = e->dict_->closeBrace_;
-            return *old;
-        }
-        old = std::move(e);
+    Entry* p = e.get();
+    entries_.push_back(std::move(e));
+    index_[p->keyword()].push_back(p);
+    if (p->isPattern()) patterns_.push_back(p);
+    return *p;
+}
+
+void Dictionary::unindex(const Entry* e)
+{
+    auto it = index_.find(e->keyword());
+    auto& same = it->second;
+    same.erase(std::find(same.begin(), same.end(), e));
+    if (same.empty()) index_.erase(it);
+    if (e->isPattern()) patterns_.erase(std::find(patterns_.begin(), patterns_.end(), e));
+}
+
+Entry& Dictionary::add(std::unique_ptr<Entry> e)
+{
+    Entry* old = nullptr;
+    if (auto it = index_.find(e->keyword()); it != index_.end())
+        for (Entry* same : it->second)
+            if (same->isPattern() == e->isPattern()) old = same;
+    if (!old) return append(std::move(e));
+    if (old->isDict() && e->isDict()) {
+        for (auto& sub : e->dict_->entries_) old->dict_->add(std::move(sub));
+        old->dict_->closeBrace_ = e->dict_->closeBrace_;
         return *old;
     }
-    entries_.push_back(std::move(e));
-    return *entries_.back();
+    old->replaceValue(std::move(*e));
+    if (old->dict_) old->dict_->parent_ = this;
+    return *old;
 }
 
 void Dictionary::set(const std::string& key, const std::string& valueText)
@@ -272,18 +408,30 @@ void Dictionary::set(const std::string& key, const std::string& valueText)
 
 bool Dictionary::remove(const std::string& key)
 {
-    auto it = std::find_if(entries_.begin(), entries_.end(), [&](const auto& e) { return e->keyword() == key; });
-    if (it == entries_.end()) return false;
-    entries_.erase(it);
+    auto it = index_.find(key);
+    if (it == index_.end()) return false;
+    const Entry* e = it->second.front();
+    unindex(e);
+    entries_.erase(std::find_if(entries_.begin(), entries_.end(), [&](const auto& p) { return p.get() == e; }));
     return true;
+}
+
+std::size_t Dictionary::removeMatching(const std::regex& re)
+{
+    std::size_t before = entries_.size();
+    auto gone = std::stable_partition(entries_.begin(), entries_.end(),
+                                      [&](const auto& e) { return !std::regex_match(e->keyword(), re); });
+    for (auto it = gone; it != entries_.end(); ++it) unindex(it->get());
+    entries_.erase(gone, entries_.end());
+    return before - entries_.size();
 }
 
 void Dictionary::write(std::ostream& os, int indent) const
 {
     std::string pad(static_cast<std::size_t>(indent) * 4, ' ');
     for (const auto& e : entries_) {
-        std::string kw = e->isPattern() ? "\"" + e->keyword() + "\"" : e->keyword();
-        if (e->keywordToken().kind == Token::Kind::String && !e->isPattern()) kw = "\"" + e->keyword() + "\"";
+        // Quoted keywords stay quoted (and escaped) so that they read back the same.
+        std::string kw = e->keywordToken().str();
         if (e->isDict()) {
             os << pad << kw << '\n' << pad << "{\n";
             e->dict().write(os, indent + 1);
@@ -329,7 +477,7 @@ std::unique_ptr<Dictionary> Dictionary::clone(const std::string& name, const Dic
     d->source_ = source_;
     d->line_ = line_;
     d->closeBrace_ = closeBrace_;
-    for (const auto& e : entries_) d->entries_.push_back(e->clone(d.get()));
+    for (const auto& e : entries_) d->append(e->clone(d.get()));
     return d;
 }
 

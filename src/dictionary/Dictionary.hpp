@@ -11,6 +11,7 @@
 #include <memory>
 #include <regex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace mps {
@@ -19,8 +20,13 @@ class Dictionary;
 
 // A keyword pattern as OpenFOAM compiles it: POSIX extended syntax, matched
 // against the whole keyword; a leading "(?i)" makes it case-insensitive.
-// Throws std::regex_error when invalid.
+// Matching never backtracks (time grows with key length times pattern size),
+// and patterns beyond limits::maxPattern* are refused before compiling.
+// Throws std::regex_error when invalid, std::length_error when too complex.
 std::regex keywordRegex(const std::string& pattern);
+
+// Why a pattern is too complex to compile ("" when it is fine).
+std::string patternComplexity(const std::string& pattern);
 
 class Entry {
 public:
@@ -55,6 +61,8 @@ public:
 private:
     friend class Dictionary;
     friend class DictionaryParser;
+    // Takes over the value of e (same keyword), keeping this object's address.
+    void replaceValue(Entry&& e);
 
     Token keyword_;
     bool pattern_;
@@ -134,6 +142,8 @@ public:
     // Sets keyword to the tokens of valueText (parsed as dictionary input).
     void set(const std::string& key, const std::string& valueText);
     bool remove(const std::string& key);
+    // Removes every entry whose keyword matches re; returns how many.
+    std::size_t removeMatching(const std::regex& re);
 
     void write(std::ostream& os, int indent = 0) const;
     std::string str() const;
@@ -150,10 +160,17 @@ private:
     friend class DictionaryParser;
     friend class Entry;
     void reparentChildren();
+    Entry& append(std::unique_ptr<Entry> e);
+    void unindex(const Entry* e);
 
     std::string name_;
     const Dictionary* parent_;
     std::vector<std::unique_ptr<Entry>> entries_;
+    // Lookup index over entries_, so that reading or adding an entry does not
+    // scan the dictionary: keyword -> its entries in file order (a word and a
+    // quoted pattern may share a keyword), and the pattern entries in file order.
+    std::unordered_map<std::string, std::vector<Entry*>> index_;
+    std::vector<Entry*> patterns_;
     std::shared_ptr<const SourceFile> source_;
     int line_ = 0;                   // line of '{' (0 for a file's top level)
     std::size_t closeBrace_ = std::string::npos;  // offset of '}' in source_ (npos at top level)

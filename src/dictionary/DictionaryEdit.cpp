@@ -1,5 +1,6 @@
 #include "DictionaryEdit.hpp"
 #include "Dictionary.hpp"
+#include "Lexer.hpp"
 
 #include <sstream>
 #include <vector>
@@ -46,7 +47,49 @@ bool isBlock(const std::string& value)
     return p != std::string::npos && value[p] == '{';
 }
 
+[[noreturn]] void refuseValue(const std::string& key, const std::string& value, const std::string& why)
+{
+    throw FoamError("Cannot set '" + key + "' to '" + value + "': " + why);
+}
+
 } // namespace
+
+void checkValueText(const std::string& key, const std::string& value)
+{
+    if (value.find_first_not_of(" \t\n") == std::string::npos)
+        refuseValue(key, value, "the value is empty; give a value, or remove the entry instead");
+    auto src = std::make_shared<SourceFile>();
+    src->name = "the value of '" + key + "'";
+    src->text = value;
+    Lexer lex(src);
+    std::vector<Token> open;
+    std::size_t prevEnd = 0, blockEnd = std::string::npos;
+    bool firstIsBrace = lex.peek().isPunct('{');
+    for (Token t = lex.next(); t.kind != Token::Kind::End; t = lex.next()) {
+        // Between tokens only blanks: a comment would swallow what follows it in the file.
+        if (value.find_first_not_of(" \t\n", prevEnd) < t.begin)
+            refuseValue(key, value, "comments are not allowed in a value");
+        prevEnd = t.end;
+        if (blockEnd != std::string::npos)
+            refuseValue(key, value, "a { ... } value must be the whole value");
+        if (t.isPunct(';') && open.empty())
+            refuseValue(key, value, "a value is one value: ';' would end the entry and start another");
+        if (t.isPunct('(') || t.isPunct('{')) open.push_back(t);
+        if (t.isPunct(')') || t.isPunct('}')) {
+            char want = t.punct == ')' ? '(' : '{';
+            if (open.empty() || open.back().punct != want)
+                refuseValue(key, value, std::string("'") + t.punct + "' has no matching '" + want + "'");
+            open.pop_back();
+            if (open.empty() && firstIsBrace) blockEnd = t.end;
+        }
+        if (t.kind == Token::Kind::Directive || t.kind == Token::Kind::Verbatim)
+            refuseValue(key, value, "directives (#...) are not allowed in a value");
+    }
+    if (value.find_first_not_of(" \t\n", prevEnd) != std::string::npos)
+        refuseValue(key, value, "comments are not allowed in a value");
+    if (!open.empty())
+        refuseValue(key, value, std::string("'") + open.back().punct + "' is never closed");
+}
 
 std::string setEntryText(const std::string& text, const std::string& fileName, const std::string& key,
                          const std::string& value)
@@ -55,9 +98,14 @@ std::string setEntryText(const std::string& text, const std::string& fileName, c
     auto parts = splitKey(key);
     const Dictionary* d = &top;
     std::size_t i = 0;
+    checkValueText(key, value);
     for (; i + 1 < parts.size(); ++i) {
         const Entry* e = d->find(parts[i]);
-        if (!e || !e->isDict()) break;
+        if (!e) break;
+        if (!e->isDict())
+            throw FoamError("Cannot set '" + key + "': " + e->path() + " is not a dictionary (it is '" +
+                            e->keyword() + " " + joinTokens(e->tokens()) + ";')\n  at " + e->where() +
+                            "\n  Set " + e->keyword() + " itself, or remove it first to make it a dictionary.");
         d = &e->dict();
     }
     std::string out = text;

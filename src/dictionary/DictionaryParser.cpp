@@ -1,5 +1,7 @@
 #include "DictionaryParser.hpp"
+#include "InputLimits.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -12,7 +14,7 @@ namespace mps {
 
 namespace {
 
-constexpr int maxIncludeDepth = 32;
+using limits::maxIncludeDepth;
 
 bool hasRegexMeta(const std::string& s)
 {
@@ -38,6 +40,40 @@ bool hasRegexMeta(const std::string& s)
     else
         why = "code and calculation directives are not supported; write the value out";
     throw FoamError("Unsupported directive #" + d + ": " + why + "\n  at " + t.where());
+}
+
+// How many dictionaries enclose d (0 for a file's top level).
+int depthOf(const Dictionary& d)
+{
+    int n = 0;
+    for (const Dictionary* p = d.parent(); p; p = p->parent()) ++n;
+    return n;
+}
+
+[[noreturn]] void failNesting(const Token& t)
+{
+    throw FoamError("Nesting too deep: sub-dictionaries and lists may be nested at most " +
+                    std::to_string(limits::maxNesting) + " levels deep\n  at " + t.where() +
+                    "\n  Flatten the input, or look for '{' or '(' that are never closed.");
+}
+
+// Tokens and nesting levels a copy of d makes.
+struct Extent {
+    std::size_t tokens = 0;
+    int depth = 0;
+};
+Extent extentOf(const Dictionary& d)
+{
+    Extent x;
+    for (const auto& e : d.entries()) {
+        x.tokens += 1 + e->tokens().size();
+        if (e->isDict()) {
+            Extent sub = extentOf(e->dict());
+            x.tokens += sub.tokens + 2;
+            x.depth = std::max(x.depth, sub.depth + 1);
+        }
+    }
+    return x;
 }
 
 } // namespace
@@ -85,14 +121,32 @@ void DictionaryParser::parseInto(Dictionary& dict, std::shared_ptr<const SourceF
 {
     if (!dict.source_) dict.source_ = file;
     std::string caseDir = caseDirOf(*file);
-    DictionaryParser p(dict, std::move(file), includeDepth, std::move(caseDir));
+    DictionaryParser p(std::move(file), includeDepth, std::move(caseDir), std::make_shared<Budget>());
     p.parseBody(dict, false);
 }
 
-DictionaryParser::DictionaryParser(Dictionary&, std::shared_ptr<const SourceFile> file, int includeDepth,
-                                   std::string caseDir)
-    : lex_(file), file_(std::move(file)), includeDepth_(includeDepth), caseDir_(std::move(caseDir))
+DictionaryParser::DictionaryParser(std::shared_ptr<const SourceFile> file, int includeDepth, std::string caseDir,
+                                   std::shared_ptr<Budget> budget)
+    : lex_(file), file_(std::move(file)), includeDepth_(includeDepth), caseDir_(std::move(caseDir)),
+      budget_(std::move(budget))
 {
+}
+
+void DictionaryParser::chargeTokens(std::size_t n, const Token& at)
+{
+    budget_->expandedTokens += n;
+    if (budget_->expandedTokens > limits::maxExpandedTokens)
+        failAt(at, "$" + at.text + " takes the variable expansions of this file past " +
+                       std::to_string(limits::maxExpandedTokens) +
+                       " copied tokens: a chain of variables that each repeat the one before? "
+                       "Write the values out instead");
+}
+
+void DictionaryParser::chargeCopy(const Dictionary& copied, int depth, const Token& at)
+{
+    Extent x = extentOf(copied);
+    if (depth + x.depth + 1 > limits::maxNesting) failNesting(at);
+    chargeTokens(x.tokens, at);
 }
 
 void DictionaryParser::parseBody(Dictionary& dict, bool braced)
@@ -132,6 +186,7 @@ void DictionaryParser::parseEntry(Dictionary& dict, Token keyword)
     e->owner_ = &dict;
     if (lex_.peek().isPunct('{')) {
         Token open = lex_.next();
+        if (depthOf(dict) + 1 > limits::maxNesting) failNesting(open);
         e->dict_ = std::make_unique<Dictionary>(dict.name() + "." + keyword.text, &dict);
         e->dict_->source_ = file_;
         e->dict_->line_ = open.line;
@@ -148,6 +203,7 @@ void DictionaryParser::parseEntry(Dictionary& dict, Token keyword)
         // "key $someDict;" makes key a copy of that dictionary.
         if (e->tokens_.size() == 1 && e->tokens_[0].kind == Token::Kind::Variable) {
             const Entry* src = dict.findScoped(e->tokens_[0].text);  // resolved by readValueTokens
+            chargeCopy(src->dict(), depthOf(dict), e->tokens_[0]);
             e->dict_ = src->dict().clone(dict.name() + "." + keyword.text, &dict);
             e->tokens_.clear();
         }
@@ -177,6 +233,8 @@ void DictionaryParser::readValueTokens(Dictionary& scope, TokenList& out, const 
             }
             if (t.punct == '(') open.push_back({t, ')'});
             if (t.punct == '{') open.push_back({t, '}'});
+            if ((t.punct == '(' || t.punct == '{') && depthOf(scope) + static_cast<int>(open.size()) > limits::maxNesting)
+                failNesting(t);
             if (t.punct == ')' || t.punct == '}') {
                 if (open.empty()) failAt(t, "missing ';' after entry '" + keyword.text + "' (line " +
                                                 std::to_string(keyword.line) + ") before " + t.describe());
@@ -193,7 +251,15 @@ void DictionaryParser::readValueTokens(Dictionary& scope, TokenList& out, const 
             continue;
         }
         bool whole = out.empty() && t.kind == Token::Kind::Variable && lex_.peek().isPunct(';');
-        appendValueToken(scope, out, std::move(t), whole);
+        int depth = depthOf(scope) + static_cast<int>(open.size());
+        bool topLevel = open.empty();
+        std::size_t before = out.size();
+        appendValueToken(scope, out, std::move(t), whole, topLevel);
+        // A dictionary expanded in place brings its own braces.
+        for (std::size_t i = before, level = 0; i < out.size(); ++i) {
+            if (out[i].isPunct('{') && depth + static_cast<int>(++level) > limits::maxNesting) failNesting(out[i]);
+            if (out[i].isPunct('}')) --level;
+        }
     }
 }
 
@@ -225,7 +291,7 @@ void dictTokens(const Dictionary& d, const Token& at, TokenList& out)
 
 } // namespace
 
-void DictionaryParser::appendValueToken(Dictionary& scope, TokenList& out, Token t, bool wholeValue)
+void DictionaryParser::appendValueToken(Dictionary& scope, TokenList& out, Token t, bool wholeValue, bool topLevel)
 {
     if (t.kind == Token::Kind::Directive || t.kind == Token::Kind::Verbatim) refuseDirective(t);
     if (t.kind != Token::Kind::Variable) {
@@ -234,15 +300,22 @@ void DictionaryParser::appendValueToken(Dictionary& scope, TokenList& out, Token
     }
     Resolved v = resolveVariable(scope, t);
     if (!v.entry) {
+        chargeTokens(v.tokens.size(), t);
         out.insert(out.end(), v.tokens.begin(), v.tokens.end());
     } else if (v.entry->isDict()) {
         if (wholeValue) {
             t.text = v.name;
             out.push_back(std::move(t));  // "key $dict;": parseEntry makes key a copy
+        } else if (topLevel) {
+            // Its entries' ';' would end this entry when the value is read again.
+            failAt(t, "$" + v.name + " names a dictionary: inside a value it can only stand within ( ) or "
+                      "{ }, or alone as the whole value (key $" + v.name + ";) to copy the dictionary");
         } else {
+            chargeTokens(extentOf(v.entry->dict()).tokens, t);
             dictTokens(v.entry->dict(), t, out);
         }
     } else {
+        chargeTokens(v.entry->tokens().size(), t);
         out.insert(out.end(), v.entry->tokens().begin(), v.entry->tokens().end());
     }
 }
@@ -255,48 +328,86 @@ void DictionaryParser::includeInValue(Dictionary& scope, TokenList& out, const T
     for (Token t = lex.next(); t.kind != Token::Kind::End && !t.isPunct(';'); t = lex.next()) {
         if (t.kind == Token::Kind::Directive && t.text.rfind("include", 0) == 0)
             failAt(t, "#include inside an #include'd value is not supported");
-        appendValueToken(scope, out, std::move(t), false);
+        appendValueToken(scope, out, std::move(t), false, false);
     }
 }
 
-std::string DictionaryParser::expandName(const Dictionary& scope, const std::string& raw, const Token& at) const
+std::string DictionaryParser::expandName(const Dictionary& scope, const std::string& raw, const Token& at,
+                                         Expansion& ex) const
 {
-    // Innermost ${...} first: "_${FOAM_EXECUTABLE}" -> "_simpleFoam".
-    std::string name = raw;
-    for (std::size_t open = name.rfind("${"); open != std::string::npos; open = name.rfind("${")) {
-        std::size_t close = name.find('}', open);
-        if (close == std::string::npos) failAt(at, "unterminated ${ in variable $" + raw);
-        Token inner = at;
-        inner.text = name.substr(open + 2, close - open - 2);
-        Resolved v = resolveVariable(scope, inner);
-        std::string value;
-        if (v.entry && v.entry->isDict())
-            failAt(at, "variable $" + inner.text + " is a dictionary and cannot be part of a name");
-        const TokenList& toks = v.entry ? v.entry->tokens() : v.tokens;
-        for (const auto& k : toks) value += k.text;
-        name.replace(open, close - open + 1, value);
-    }
-    // Then plain $name parts: "${:$LESModel}" -> ":kEqn".
-    for (std::size_t d = name.rfind('$'); d != std::string::npos; d = d == 0 ? std::string::npos : name.rfind('$', d - 1)) {
-        std::size_t e = d + 1;
-        while (e < name.size() && (std::isalnum(static_cast<unsigned char>(name[e])) || name[e] == '_')) ++e;
-        if (e == d + 1) failAt(at, "'$' in variable $" + raw + " must be followed by a name");
-        Token inner = at;
-        inner.text = name.substr(d + 1, e - d - 1);
-        Resolved v = resolveVariable(scope, inner);
-        if (v.entry && v.entry->isDict())
-            failAt(at, "variable $" + inner.text + " is a dictionary and cannot be part of a name");
-        std::string value;
-        for (const auto& k : v.entry ? v.entry->tokens() : v.tokens) value += k.text;
-        name.replace(d, e - d, value);
+    // "_${FOAM_EXECUTABLE}" -> "_simpleFoam", "${:$LESModel}" -> "${:kEqn}" -> its value.
+    std::string name;
+    for (std::size_t i = 0; i < raw.size();) {
+        if (raw[i] != '$') {
+            name += raw[i++];
+            continue;
+        }
+        std::string inner;
+        if (i + 1 < raw.size() && raw[i + 1] == '{') {
+            std::size_t close = i + 2;
+            for (int depth = 1; close < raw.size(); ++close) {
+                if (raw[close] == '{') ++depth;
+                if (raw[close] == '}' && --depth == 0) break;
+            }
+            if (close >= raw.size()) failAt(at, "unterminated ${ in variable $" + raw);
+            inner = expandName(scope, raw.substr(i + 2, close - i - 2), at, ex);
+            i = close + 1;
+        } else {
+            std::size_t e = i + 1;
+            while (e < raw.size() && (std::isalnum(static_cast<unsigned char>(raw[e])) || raw[e] == '_')) ++e;
+            if (e == i + 1) failAt(at, "'$' in variable $" + raw + " must be followed by a name");
+            inner = raw.substr(i + 1, e - i - 1);
+            i = e;
+        }
+        name += nameValue(scope, inner, at, ex);
+        if (name.size() > limits::maxExpandedNameLength)
+            failAt(at, "variable $" + at.text + " expands to a name longer than " +
+                           std::to_string(limits::maxExpandedNameLength) + " characters");
     }
     return name;
 }
 
+std::string DictionaryParser::nameValue(const Dictionary& scope, const std::string& name, const Token& at,
+                                        Expansion& ex) const
+{
+    auto chainText = [&]() {
+        std::string c;
+        for (const auto& n : ex.chain) c += n + " -> ";
+        return c + name;
+    };
+    if (std::find(ex.chain.begin(), ex.chain.end(), name) != ex.chain.end())
+        failAt(at, "variable $" + at.text + " refers to itself: " + chainText() +
+                       ". Break the cycle: one of these variables must not use the others");
+    if (ex.chain.size() >= static_cast<std::size_t>(limits::maxExpansionDepth))
+        failAt(at, "variable $" + at.text + " is built from variables nested more than " +
+                       std::to_string(limits::maxExpansionDepth) + " deep: " + chainText());
+    if (++ex.steps > limits::maxExpansionSteps)
+        failAt(at, "variable $" + at.text + " takes more than " + std::to_string(limits::maxExpansionSteps) +
+                       " substitutions to expand; write the name out instead");
+    Resolved v = lookup(scope, name, at);
+    if (v.entry && v.entry->isDict())
+        failAt(at, "variable $" + name + " is a dictionary and cannot be part of a name");
+    std::string value;
+    for (const auto& k : v.entry ? v.entry->tokens() : v.tokens) value += k.text;
+    if (value.find('$') == std::string::npos) return value;
+    ex.chain.push_back(name);
+    value = expandName(scope, value, at, ex);
+    ex.chain.pop_back();
+    return value;
+}
+
 DictionaryParser::Resolved DictionaryParser::resolveVariable(const Dictionary& scope, const Token& var) const
 {
+    Expansion ex;
+    std::string name = var.text.find('$') != std::string::npos ? expandName(scope, var.text, var, ex) : var.text;
+    return lookup(scope, name, var);
+}
+
+DictionaryParser::Resolved DictionaryParser::lookup(const Dictionary& scope, const std::string& name,
+                                                    const Token& at) const
+{
     Resolved r;
-    r.name = var.text.find('$') != std::string::npos ? expandName(scope, var.text, var) : var.text;
+    r.name = name;
     r.entry = scope.findScoped(r.name);
     if (r.entry) return r;
     // OpenFOAM falls back to the environment for names that are not entries.
@@ -305,11 +416,18 @@ DictionaryParser::Resolved DictionaryParser::resolveVariable(const Dictionary& s
         f->name = "$" + r.name + " (environment)";
         f->text = env;
         Lexer lex(f);
-        for (Token t = lex.next(); t.kind != Token::Kind::End; t = lex.next()) r.tokens.push_back(std::move(t));
+        for (Token t = lex.next(); t.kind != Token::Kind::End; t = lex.next()) {
+            // Plain values only: anything else would change the entry's structure.
+            if (t.kind == Token::Kind::Variable || t.kind == Token::Kind::Directive ||
+                t.kind == Token::Kind::Verbatim || t.isPunct(';') || t.isPunct('{') || t.isPunct('}'))
+                failAt(at, "environment variable " + r.name + " holds " + t.describe() +
+                               "; only plain values can come from the environment");
+            r.tokens.push_back(std::move(t));
+        }
         return r;
     }
     throw FoamError("Undefined variable $" + r.name + " (looked up from dictionary '" + scope.name() +
-                    "' and its parents, and in the environment; define it before it is used)\n  at " + var.where());
+                    "' and its parents, and in the environment; define it before it is used)\n  at " + at.where());
 }
 
 void DictionaryParser::mergeVariable(Dictionary& dict, const Token& var)
@@ -317,6 +435,7 @@ void DictionaryParser::mergeVariable(Dictionary& dict, const Token& var)
     Resolved v = resolveVariable(dict, var);
     if (!v.entry || !v.entry->isDict())
         failAt(var, "$" + var.text + " stands alone as an entry, so it must name a dictionary to merge");
+    chargeCopy(v.entry->dict(), depthOf(dict) - 1, var);
     for (const auto& sub : v.entry->dict().entries()) dict.add(sub->clone(&dict));
 }
 
@@ -395,6 +514,10 @@ std::shared_ptr<const SourceFile> DictionaryParser::openInclude(const Dictionary
     }
     if (includeDepth_ >= maxIncludeDepth)
         failAt(tok, "#include nested more than " + std::to_string(maxIncludeDepth) + " deep (recursive include?)");
+    if (++budget_->includes > limits::maxIncludes)
+        failAt(tok, "more than " + std::to_string(limits::maxIncludes) +
+                        " #include directives in one file and the files it includes (a file included twice by "
+                        "itself?)");
     return loadFile(p.string(), shown.string());
 }
 
@@ -402,7 +525,7 @@ void DictionaryParser::include(Dictionary& dict, const Token& tok, bool optional
 {
     auto file = openInclude(dict, tok, optional);
     if (!file) return;
-    DictionaryParser sub(dict, file, includeDepth_ + 1, caseDir_);
+    DictionaryParser sub(file, includeDepth_ + 1, caseDir_, budget_);
     sub.parseBody(dict, false);
 }
 
@@ -431,11 +554,10 @@ void DictionaryParser::directive(Dictionary& dict, const Token& tok)
                 std::regex re;
                 try {
                     re = keywordRegex(n.text);
-                } catch (const std::regex_error& err) {
+                } catch (const std::exception& err) {
                     failAt(n, "invalid regular expression in #remove: " + std::string(err.what()));
                 }
-                for (const auto& k : dict.keys())
-                    if (std::regex_match(k, re)) dict.remove(k);
+                dict.removeMatching(re);
             } else {
                 dict.remove(n.text);
             }

@@ -7,9 +7,13 @@
 
 namespace mps {
 
+// The text with control bytes (NUL, ESC, ...) written as \xNN, newlines and
+// tabs kept: a NUL from a broken file must not cut the message short.
+std::string printable(const std::string& text);
+
 class FoamError : public std::runtime_error {
 public:
-    explicit FoamError(const std::string& message) : std::runtime_error(message) {}
+    explicit FoamError(const std::string& message) : std::runtime_error(printable(message)) {}
 };
 
 // Formats "file:line:col" plus the offending source line with a caret under it.

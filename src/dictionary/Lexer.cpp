@@ -7,6 +7,29 @@
 
 namespace mps {
 
+namespace {
+bool isControl(unsigned char c) { return (c < 0x20 && c != '\n' && c != '\t') || c == 0x7f; }
+// UTF-8 continuation bytes do not start a character (nor a column).
+bool startsCharacter(unsigned char c) { return (c & 0xC0) != 0x80; }
+} // namespace
+
+std::string printable(const std::string& text)
+{
+    static const char hex[] = "0123456789abcdef";
+    std::string out;
+    out.reserve(text.size());
+    for (unsigned char c : text) {
+        if (!isControl(c)) {
+            out += static_cast<char>(c);
+            continue;
+        }
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+    }
+    return out;
+}
+
 std::string sourceContext(const std::string& fileName, const std::string& text, int line, int col)
 {
     std::ostringstream os;
@@ -19,7 +42,21 @@ std::string sourceContext(const std::string& fileName, const std::string& text, 
     if (start == std::string::npos || start > text.size()) return os.str();
     std::size_t stop = text.find('\n', start);
     std::string src = text.substr(start, stop == std::string::npos ? std::string::npos : stop - start);
-    os << "\n    " << src << "\n    " << std::string(col > 1 ? col - 1 : 0, ' ') << '^';
+    if (!src.empty() && src.back() == '\r') src.pop_back();
+    // The caret goes under column col of the line as printed: control bytes
+    // shown as \xNN, tabs kept so that the caret lines up with them.
+    std::string shown, pad;
+    int c = 1;
+    for (unsigned char b : src) {
+        std::string piece = printable(std::string(1, static_cast<char>(b)));
+        shown += piece;
+        if (c < col) {
+            if (b == '\t') pad += '\t';
+            else if (startsCharacter(b)) pad += std::string(piece.size(), ' ');
+        }
+        if (startsCharacter(b)) ++c;
+    }
+    os << "\n    " << shown << "\n    " << pad << '^';
     return os.str();
 }
 
@@ -93,14 +130,18 @@ bool isNumberChar(char c)
 }
 } // namespace
 
-Lexer::Lexer(std::shared_ptr<const SourceFile> file) : file_(std::move(file)), s_(file_->text) {}
+Lexer::Lexer(std::shared_ptr<const SourceFile> file) : file_(std::move(file)), s_(file_->text)
+{
+    // A UTF-8 byte-order mark (editors on Windows write one) is not text.
+    if (s_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
+}
 
 void Lexer::advance()
 {
     if (s_[pos_] == '\n') {
         ++line_;
         col_ = 1;
-    } else {
+    } else if (startsCharacter(static_cast<unsigned char>(s_[pos_]))) {
         ++col_;
     }
     ++pos_;

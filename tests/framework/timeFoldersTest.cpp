@@ -240,11 +240,12 @@ TEST(FieldIO, TruncatedListsNameTheFile)
     TempDir c;
     std::string head = foamFileHeader(header("scalarField", "p", WriteFormat::ascii));
     writeFile(c / "short", head + "4\n(\n1\n2\n3\n)\n");
-    EXPECT_FOAM_ERROR(readScalarField(c / "short"), "Cannot read field file " + (c / "short"), "expected a number");
+    EXPECT_FOAM_ERROR(readScalarField(c / "short"), "Cannot read field file " + (c / "short"),
+                      "declares 4 items, found 3");
     writeFile(c / "cut", head + "3\n(\n1\n2\n");
-    EXPECT_FOAM_ERROR(readScalarField(c / "cut"), c / "cut", "expected a number");
+    EXPECT_FOAM_ERROR(readScalarField(c / "cut"), c / "cut", "never closed", "declares 3 items, found 2");
     writeFile(c / "long", head + "2\n(\n1\n2\n3\n)\n");
-    EXPECT_FOAM_ERROR(readScalarField(c / "long"), c / "long", "expected ')'");
+    EXPECT_FOAM_ERROR(readScalarField(c / "long"), c / "long", "declares 2 items, found 3");
     writeFile(c / "noHeader", "3(1 2 3)\n");
     EXPECT_FOAM_ERROR(readScalarField(c / "noHeader"), c / "noHeader", "missing FoamFile header");
 
@@ -254,13 +255,13 @@ TEST(FieldIO, TruncatedListsNameTheFile)
     std::size_t open = bin.find("4(");
     ASSERT_NE(open, std::string::npos);
     writeFile(c / "binCut", bin.substr(0, open + 2 + 2 * sizeof(double) + 3));
-    EXPECT_FOAM_ERROR(readScalarField(c / "binCut"), c / "binCut", "binary data ends early");
+    EXPECT_FOAM_ERROR(readScalarField(c / "binCut"), c / "binCut", "declares 4 items (8 bytes each), but only 19 bytes follow");
 
     writeVectorField(c / "vbin", header("vectorField", "U", WriteFormat::binary), {1, 2}, {3, 4}, 6);
     std::string vbin = readFile(c / "vbin");
     writeFile(c / "vbinCut", vbin.substr(0, vbin.find("2(") + 2 + 4 * sizeof(double)));
     std::vector<double> x, y;
-    EXPECT_FOAM_ERROR(readVectorField(c / "vbinCut", x, y), c / "vbinCut", "binary data ends early");
+    EXPECT_FOAM_ERROR(readVectorField(c / "vbinCut", x, y), c / "vbinCut", "declares 2 items (24 bytes each)");
 
     EXPECT_FOAM_ERROR(readScalarField(c / "absent"), "Cannot open file", c / "absent");
 }

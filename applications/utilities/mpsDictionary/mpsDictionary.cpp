@@ -7,6 +7,7 @@
 #include "dictionary/DictionaryEdit.hpp"
 #include "dictionary/DictionaryParser.hpp"
 
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -14,7 +15,7 @@ using namespace mps;
 
 namespace {
 
-// "a=1, b.c=(1 2 3)" -> {{"a","1"},{"b.c","(1 2 3)"}}; commas inside () or {} stay.
+// "a=1, b.c=(1 2 3)" -> {{"a","1"},{"b.c","(1 2 3)"}}; commas inside (), {} or "" stay.
 std::vector<std::pair<std::string, std::string>> parseAssignments(const std::string& s)
 {
     std::vector<std::pair<std::string, std::string>> out;
@@ -31,16 +32,19 @@ std::vector<std::pair<std::string, std::string>> parseAssignments(const std::str
         out.emplace_back(trim(cur.substr(0, eq)), trim(cur.substr(eq + 1)));
         cur.clear();
     };
+    bool quoted = false;
     for (char c : s) {
-        if (c == '(' || c == '{') ++depth;
-        if (c == ')' || c == '}') --depth;
-        if (c == ',' && depth == 0) {
+        if (c == '"' && (cur.empty() || cur.back() != '\\')) quoted = !quoted;
+        if (!quoted && (c == '(' || c == '{')) ++depth;
+        if (!quoted && (c == ')' || c == '}')) --depth;
+        if (c == ',' && depth == 0 && !quoted) {
             flush();
             continue;
         }
         cur += c;
     }
     if (!cur.empty()) flush();
+    if (out.empty()) throw FoamError("-set expects KEY=VALUE[, KEY=VALUE ...], got '" + s + "'");
     return out;
 }
 
@@ -58,6 +62,35 @@ void printEntry(const Entry& e, bool valueOnly)
     }
 }
 
+// One action per run: an option that would be ignored is an error, not a surprise.
+void checkOptionCombination(const ArgList& args)
+{
+    std::vector<std::string> actions;
+    if (args.found("set") || args.found("add")) actions.push_back(args.found("set") ? "-set" : "-add");
+    for (const char* opt : {"remove", "expand", "keywords", "entry"})
+        if (args.found(opt)) actions.push_back(std::string("-") + opt);
+    bool entryKeywords = actions.size() == 2 && args.found("entry") && args.found("keywords");
+    if (actions.size() > 1 && !entryKeywords) {
+        std::string list;
+        for (const auto& a : actions) list += (list.empty() ? "" : " and ") + a;
+        throw FoamError("Options " + list + " cannot be combined: each run does one of -set/-add, -remove, "
+                        "-expand, -entry (optionally with -keywords or -value) or -keywords.\n"
+                        "  Run mpsDictionary once for each.");
+    }
+    if (args.found("value") && (!args.found("entry") || args.found("keywords")))
+        throw FoamError("Option -value prints the value of an -entry: use it as -entry KEY -value "
+                        "(and not with -keywords)");
+}
+
+// The dictionary file: a relative path is relative to the case directory
+// (-case DIR), as foamDictionary has it.
+std::string dictionaryPath(const ArgList& args)
+{
+    const std::string& file = args.args()[0];
+    if (!args.found("case") || file.empty() || file[0] == '/') return file;
+    return (std::filesystem::path(args.caseDir()) / file).lexically_normal().string();
+}
+
 int run(int argc, char** argv)
 {
     ArgList args(argc, argv,
@@ -73,13 +106,15 @@ int run(int argc, char** argv)
                    {"expand", "", "Print the dictionary with #include and $variables expanded"}},
                   {},
                   {"dictionary"}});
-    const std::string file = args.args()[0];
+    checkOptionCombination(args);
+    const std::string file = dictionaryPath(args);
 
-    for (const char* opt : {"set", "add"}) {
-        if (!args.found(opt)) continue;
+    if (args.found("set") || args.found("add")) {
         auto src = DictionaryParser::loadFile(file, file);
         std::string text = src->text;
-        for (const auto& [k, v] : parseAssignments(args.option(opt))) text = setEntryText(text, file, k, v);
+        for (const char* opt : {"set", "add"})
+            if (args.found(opt))
+                for (const auto& [k, v] : parseAssignments(args.option(opt))) text = setEntryText(text, file, k, v);
         writeFileAtomically(file, text);
         return 0;
     }
