@@ -45,8 +45,7 @@ void finish(std::ofstream& os, const std::string& path)
     if (!os) throw FoamError("Error writing field file " + path + " (disk full?)");
 }
 
-// A uniform list "N{value}" costs memory without costing file size: bound N.
-constexpr long maxUniformItems = 10000000;
+using limits::maxUniformListSize;
 constexpr long maxLabel = 2147483647;
 
 // A field file after its header: the format and the text position of the list.
@@ -193,8 +192,8 @@ std::size_t listSize(FieldFile& f, bool& uniform)
     if (n < 0 || n != std::floor(n) || n > maxLabel) f.failAt(f.listPos, "list size must be a non-negative integer");
     f.declared = static_cast<long>(n);
     uniform = f.at('{');
-    if (uniform && f.declared > maxUniformItems)
-        f.failAt(f.listPos, "a uniform list N{value} may hold at most " + std::to_string(maxUniformItems) +
+    if (uniform && f.declared > maxUniformListSize)
+        f.failAt(f.listPos, "a uniform list N{value} may hold at most " + std::to_string(maxUniformListSize) +
                                 " items, this one declares " + std::to_string(f.declared));
     f.expect(uniform ? '{' : '(');
     return static_cast<std::size_t>(f.declared);

@@ -532,18 +532,26 @@ void readValue(TokenReader& r, double& v)
     v = r.next().number;
 }
 
-void readValue(TokenReader& r, long& v)
+namespace {
+// An integer token within [lo, hi]; the message says which range.
+long integerIn(TokenReader& r, double lo, double hi, const char* what)
 {
     const Token& t = r.peek();
     if (t.kind != Token::Kind::Number || !t.integer) r.fail("an integer");
-    v = static_cast<long>(r.next().number);
+    if (!(t.number >= lo && t.number <= hi)) r.fail(what);
+    return static_cast<long>(r.next().number);
+}
+} // namespace
+
+void readValue(TokenReader& r, long& v)
+{
+    // 2^63 is the first double beyond long's range.
+    v = integerIn(r, -9223372036854775808.0, 9223372036854774784.0, "an integer (64-bit)");
 }
 
 void readValue(TokenReader& r, int& v)
 {
-    long l;
-    readValue(r, l);
-    v = static_cast<int>(l);
+    v = static_cast<int>(integerIn(r, -2147483648.0, 2147483647.0, "an integer (32-bit)"));
 }
 
 void readValue(TokenReader& r, bool& v)

@@ -3,6 +3,7 @@
 // or a token stream read on demand as the type the caller asks for.
 
 #include "FoamError.hpp"
+#include "InputLimits.hpp"
 #include "Primitives.hpp"
 #include "Token.hpp"
 
@@ -212,8 +213,11 @@ template<class T> void readValue(TokenReader& r, std::vector<T>& list)
     const Token& first = r.peek();
     long count = -1;
     if (first.kind == Token::Kind::Number && first.integer) {
-        count = static_cast<long>(r.next().number);
+        readValue(r, count);
+        if (count < 0) r.fail("a list size (not negative)");
         if (r.peek().isPunct('{')) {  // N{value}: uniform list
+            if (count > limits::maxUniformListSize)
+                r.fail("a uniform list of at most " + std::to_string(limits::maxUniformListSize) + " items");
             r.next();
             T v;
             readValue(r, v);

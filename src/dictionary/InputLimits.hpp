@@ -29,4 +29,8 @@ constexpr std::size_t maxPatternLength = 1000;
 constexpr int maxPatternNesting = 32;
 constexpr std::size_t maxPatternStates = 2000;
 
+// A uniform list "N{value}" costs memory but no file size: bound N (in
+// dictionaries and in particle field files alike).
+constexpr long maxUniformListSize = 10000000;
+
 } // namespace mps::limits

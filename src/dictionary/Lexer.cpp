@@ -1,6 +1,7 @@
 #include "Lexer.hpp"
 #include "FoamError.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <sstream>
@@ -43,6 +44,20 @@ std::string sourceContext(const std::string& fileName, const std::string& text, 
     std::size_t stop = text.find('\n', start);
     std::string src = text.substr(start, stop == std::string::npos ? std::string::npos : stop - start);
     if (!src.empty() && src.back() == '\r') src.pop_back();
+    // A long line is quoted only around the column, so that a generated file's
+    // one-line megabyte does not become the message.
+    constexpr int window = 70;
+    auto byteOfColumn = [&](int column) {
+        std::size_t b = 0;
+        for (int c = 1; b < src.size() && c < column; ++c)
+            do ++b; while (b < src.size() && !startsCharacter(static_cast<unsigned char>(src[b])));
+        return b;
+    };
+    if (col > window + 10) {
+        src = "..." + src.substr(byteOfColumn(col - window));
+        col = window + 4;  // the window's first column, after "..."
+    }
+    if (std::size_t end = byteOfColumn(col + window); end < src.size()) src = src.substr(0, end) + "...";
     // The caret goes under column col of the line as printed: control bytes
     // shown as \xNN, tabs kept so that the caret lines up with them.
     std::string shown, pad;

@@ -37,3 +37,9 @@ endif()
 add_custom_target(frameworkTests DEPENDS
   framework_dictionaryGrammar framework_dictionaryErrors framework_runTimeSelection
   framework_timeFolders framework_timeControl framework_mpsDictionaryTool framework_openFOAMExamples)
+mps_framework_test(robustnessDictionary)
+mps_framework_test(robustnessDictionaryTool)
+add_dependencies(framework_robustnessDictionaryTool mpsDictionary)
+target_compile_definitions(framework_robustnessDictionaryTool PRIVATE
+  MPS_DICTIONARY_EXE="$<TARGET_FILE:mpsDictionary>")
+target_compile_definitions(framework_robustnessDictionary PRIVATE MPS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

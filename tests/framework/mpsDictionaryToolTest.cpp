@@ -1,11 +1,9 @@
 // The mpsDictionary utility, run as a separate process on scratch files.
 
+#include "ProcessSupport.hpp"
 #include "TestSupport.hpp"
 
 #include "dictionary/Dictionary.hpp"
-
-#include <cstdio>
-#include <sys/wait.h>
 
 #ifndef MPS_DICTIONARY_EXE
 #error "MPS_DICTIONARY_EXE must be defined to the path of the mpsDictionary executable"
@@ -19,35 +17,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int status = -1;
-    std::string out;  // stdout and stderr together
-};
+using Result = mpsTest::ProcessResult;
 
-std::string quote(const std::string& s)
-{
-    std::string q = "'";
-    for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-Result tool(const std::vector<std::string>& args)
-{
-    std::string cmd = quote(MPS_DICTIONARY_EXE);
-    for (const auto& a : args) cmd += " " + quote(a);
-    cmd += " 2>&1";
-    Result r;
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) {
-        ADD_FAILURE() << "popen failed for " << cmd;
-        return r;
-    }
-    char buf[4096];
-    for (std::size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.out.append(buf, n);
-    int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
-}
+Result tool(const std::vector<std::string>& args) { return mpsTest::runProcess(MPS_DICTIONARY_EXE, args); }
 
 const std::string sample = R"(/*--------------------------------*- C++ -*----------------------------------*\
   mpsFoam test dictionary
