@@ -307,6 +307,12 @@ Token Lexer::readWord(std::size_t begin)
     if (pos_ == begin) fail(std::string("unexpected character '") + s_[pos_] + "'", tokLine_, tokCol_);
     Token t = make(Token::Kind::Word, begin);
     t.text = s_.substr(begin, pos_ - begin);
+    // Invisible, and it would not survive being written at the start of a file.
+    if (std::size_t bom = t.text.find("\xEF\xBB\xBF"); bom != std::string::npos)
+        fail("a byte-order mark (U+FEFF, invisible) inside the word '" + t.text +
+                 "': delete it (were two files joined together?)",
+             tokLine_, tokCol_ + static_cast<int>(std::count_if(t.text.begin(), t.text.begin() + static_cast<long>(bom),
+                                                                [](char c) { return startsCharacter(static_cast<unsigned char>(c)); })));
     return t;
 }
 

@@ -83,6 +83,11 @@ TEST(DictionaryLimits, ByteOrderMarkIsSkipped)
     EXPECT_EQ(d.subDict("FoamFile").get<std::string>("object"), "x");
     EXPECT_EQ(d.keys(), (std::vector<std::string>{"FoamFile", "a"}));
     EXPECT_FOAM_ERROR(Dictionary::readString("\xEF\xBB\xBF}", "system/bom"), "unmatched '}'", "system/bom:1:1\n");
+    // Found by fuzzing: a second mark (two files joined) would become part of a keyword
+    // that, written at the start of a file, reads back without it.
+    EXPECT_FOAM_ERROR(Dictionary::readString("\xEF\xBB\xBF\xEF\xBB\xBF" "FoamFile { }", "system/bom2"),
+                      "byte-order mark (U+FEFF, invisible) inside the word", "system/bom2:1:1\n");
+    EXPECT_FOAM_ERROR(Dictionary::readString("a 1;\nb\xEF\xBB\xBF 2;", "system/bom3"), "system/bom3:2:2\n");
 }
 
 TEST(DictionaryLimits, NumbersOutOfRangeAreErrorsNotWrongValues)
