@@ -305,6 +305,12 @@ Token Lexer::readWord(std::size_t begin)
         advance();
     }
     if (pos_ == begin) fail(std::string("unexpected character '") + s_[pos_] + "'", tokLine_, tokCol_);
+    // "a(b" would swallow the ')' after it once written next to one: as
+    // OpenFOAM has it, a word holds balanced parentheses only.
+    if (depth > 0)
+        fail("the word '" + s_.substr(begin, pos_ - begin) + "' has a '(' that is never closed: a word may "
+             "hold balanced parentheses only, such as div(phi,U)",
+             tokLine_, tokCol_);
     Token t = make(Token::Kind::Word, begin);
     t.text = s_.substr(begin, pos_ - begin);
     // Invisible, and it would not survive being written at the start of a file.

@@ -172,6 +172,9 @@ TEST(DictionaryExpand, TrickyExpansionsWriteBackTheSameOrAreRefused)
         SCOPED_TRACE(text);
         EXPECT_TRUE(writesBackTheSame(Dictionary::readString(text, "system/tricky")));
     }
+    // Found by fuzzing: a word with an unclosed '(' would take the ')' written after it.
+    EXPECT_FOAM_ERROR(Dictionary::readString("a 1x(y;\nl (1 ($a));", "system/t"), "the word '1x(y' has a '('",
+                      "system/t:1:3", "balanced parentheses only");
     // A dictionary spliced into a value would write an entry that reads back differently.
     EXPECT_FOAM_ERROR(Dictionary::readString("FoamFile { version 2.0; }\nmaxCo $FoamFile 0.2;", "system/t"),
                       "$FoamFile names a dictionary", "system/t:2:7", "alone as the whole value");

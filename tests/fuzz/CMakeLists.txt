@@ -5,4 +5,4 @@
 add_test(NAME fuzz.dictionaryAndFieldReaders
          COMMAND ${CMAKE_SOURCE_DIR}/tests/fuzz/Allrun -time 30 -build ${CMAKE_BINARY_DIR}/../build-fuzz)
 set_tests_properties(fuzz.dictionaryAndFieldReaders PROPERTIES
-                     LABELS fuzz TIMEOUT 900 SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+                     LABELS fuzz TIMEOUT 900 SKIP_RETURN_CODE 77)
