@@ -21,6 +21,13 @@ bool hasRegexMeta(const std::string& s)
     return s.find_first_of("()[]{}|*+?^$\\.") != std::string::npos;
 }
 
+// A token as it stands in its file ("${${a}}"), for messages.
+std::string asWritten(const Token& t)
+{
+    if (t.file && t.end > t.begin && t.end <= t.file->text.size()) return t.file->text.substr(t.begin, t.end - t.begin);
+    return t.str();
+}
+
 [[noreturn]] void failAt(const Token& t, const std::string& what)
 {
     throw FoamError("Syntax error: " + what + "\n  at " + t.where());
@@ -136,7 +143,7 @@ void DictionaryParser::chargeTokens(std::size_t n, const Token& at)
 {
     budget_->expandedTokens += n;
     if (budget_->expandedTokens > limits::maxExpandedTokens)
-        failAt(at, "$" + at.text + " takes the variable expansions of this file past " +
+        failAt(at, asWritten(at) + " takes the variable expansions of this file past " +
                        std::to_string(limits::maxExpandedTokens) +
                        " copied tokens: a chain of variables that each repeat the one before? "
                        "Write the values out instead");
@@ -361,7 +368,7 @@ std::string DictionaryParser::expandName(const Dictionary& scope, const std::str
         }
         name += nameValue(scope, inner, at, ex);
         if (name.size() > limits::maxExpandedNameLength)
-            failAt(at, "variable $" + at.text + " expands to a name longer than " +
+            failAt(at, "variable " + asWritten(at) + " expands to a name longer than " +
                            std::to_string(limits::maxExpandedNameLength) + " characters");
     }
     return name;
@@ -376,13 +383,13 @@ std::string DictionaryParser::nameValue(const Dictionary& scope, const std::stri
         return c + name;
     };
     if (std::find(ex.chain.begin(), ex.chain.end(), name) != ex.chain.end())
-        failAt(at, "variable $" + at.text + " refers to itself: " + chainText() +
+        failAt(at, "variable " + asWritten(at) + " refers to itself: " + chainText() +
                        ". Break the cycle: one of these variables must not use the others");
     if (ex.chain.size() >= static_cast<std::size_t>(limits::maxExpansionDepth))
-        failAt(at, "variable $" + at.text + " is built from variables nested more than " +
+        failAt(at, "variable " + asWritten(at) + " is built from variables nested more than " +
                        std::to_string(limits::maxExpansionDepth) + " deep: " + chainText());
     if (++ex.steps > limits::maxExpansionSteps)
-        failAt(at, "variable $" + at.text + " takes more than " + std::to_string(limits::maxExpansionSteps) +
+        failAt(at, "variable " + asWritten(at) + " takes more than " + std::to_string(limits::maxExpansionSteps) +
                        " substitutions to expand; write the name out instead");
     Resolved v = lookup(scope, name, at);
     if (v.entry && v.entry->isDict())
@@ -436,7 +443,11 @@ void DictionaryParser::mergeVariable(Dictionary& dict, const Token& var)
     if (!v.entry || !v.entry->isDict())
         failAt(var, "$" + var.text + " stands alone as an entry, so it must name a dictionary to merge");
     chargeCopy(v.entry->dict(), depthOf(dict) - 1, var);
-    for (const auto& sub : v.entry->dict().entries()) dict.add(sub->clone(&dict));
+    // Copy first: merging may add to the very dictionary being copied
+    // ("c { d { d { x 1; } } $d; }" merges into c.d while reading c.d).
+    std::vector<std::unique_ptr<Entry>> copies;
+    for (const auto& sub : v.entry->dict().entries()) copies.push_back(sub->clone(&dict));
+    for (auto& e : copies) dict.add(std::move(e));
 }
 
 std::string DictionaryParser::expandPath(const Dictionary& scope, const std::string& raw, const Token& at) const

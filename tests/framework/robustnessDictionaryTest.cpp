@@ -167,11 +167,16 @@ TEST(DictionaryExpand, TrickyExpansionsWriteBackTheSameOrAreRefused)
         "\"(U|p)Final\" { x 1; }\nUFinal { y 2; }",              // patterns and literals
         "s \"with;semi\";\nt \"line\nbreak\";\nu \"tab\there\";", // strings that look like syntax
         "d [0 1 -1 0 0 0 0] 0.1;\nw word(with,commas);\ne ;",     // dimensions, words, empty value
+        // Found by fuzzing (use after free): the merge adds to the dictionary it copies.
+        "c { d { d { a 1; b 2; c 3; e 4; f 5; } g 6; } $d; }",
     };
     for (const char* text : cases) {
         SCOPED_TRACE(text);
         EXPECT_TRUE(writesBackTheSame(Dictionary::readString(text, "system/tricky")));
     }
+    Dictionary merged = Dictionary::readString("c { d { d { a 1; b 2; } g 6; } $d; }", "system/t");
+    EXPECT_EQ(merged.subDict("c").subDict("d").keys(), (std::vector<std::string>{"d", "g", "a", "b"}));
+    EXPECT_EQ(merged.subDict("c").keys(), (std::vector<std::string>{"d", "g"}));
     // Found by fuzzing: a word with an unclosed '(' would take the ')' written after it.
     EXPECT_FOAM_ERROR(Dictionary::readString("a 1x(y;\nl (1 ($a));", "system/t"), "the word '1x(y' has a '('",
                       "system/t:1:3", "balanced parentheses only");
