@@ -258,14 +258,19 @@ void DictionaryParser::readValueTokens(Dictionary& scope, TokenList& out, const 
             continue;
         }
         bool whole = out.empty() && t.kind == Token::Kind::Variable && lex_.peek().isPunct(';');
-        int depth = depthOf(scope) + static_cast<int>(open.size());
-        bool topLevel = open.empty();
+        if (t.kind != Token::Kind::Variable) {
+            appendValueToken(scope, out, std::move(t), whole, open.empty());
+            continue;
+        }
+        // An expanded variable brings its own brackets: they count where it is used.
+        const Token var = t;
         std::size_t before = out.size();
-        appendValueToken(scope, out, std::move(t), whole, topLevel);
-        // A dictionary expanded in place brings its own braces.
+        appendValueToken(scope, out, std::move(t), whole, open.empty());
+        int depth = depthOf(scope) + static_cast<int>(open.size());
         for (std::size_t i = before, level = 0; i < out.size(); ++i) {
-            if (out[i].isPunct('{') && depth + static_cast<int>(++level) > limits::maxNesting) failNesting(out[i]);
-            if (out[i].isPunct('}')) --level;
+            if ((out[i].isPunct('{') || out[i].isPunct('(')) && depth + static_cast<int>(++level) > limits::maxNesting)
+                failNesting(var);
+            if ((out[i].isPunct('}') || out[i].isPunct(')')) && level > 0) --level;
         }
     }
 }
@@ -423,14 +428,18 @@ DictionaryParser::Resolved DictionaryParser::lookup(const Dictionary& scope, con
         f->name = "$" + r.name + " (environment)";
         f->text = env;
         Lexer lex(f);
+        int depth = 0;
         for (Token t = lex.next(); t.kind != Token::Kind::End; t = lex.next()) {
             // Plain values only: anything else would change the entry's structure.
+            depth += t.isPunct('(') ? 1 : t.isPunct(')') ? -1 : 0;
             if (t.kind == Token::Kind::Variable || t.kind == Token::Kind::Directive ||
-                t.kind == Token::Kind::Verbatim || t.isPunct(';') || t.isPunct('{') || t.isPunct('}'))
+                t.kind == Token::Kind::Verbatim || t.isPunct(';') || t.isPunct('{') || t.isPunct('}') || depth < 0)
                 failAt(at, "environment variable " + r.name + " holds " + t.describe() +
                                "; only plain values can come from the environment");
             r.tokens.push_back(std::move(t));
         }
+        if (depth != 0)
+            failAt(at, "environment variable " + r.name + " holds a '(' that is never closed");
         return r;
     }
     throw FoamError("Undefined variable $" + r.name + " (looked up from dictionary '" + scope.name() +

@@ -6,6 +6,7 @@
 #include "caseIO/FieldIO.hpp"
 #include "dictionary/Dictionary.hpp"
 
+#include <cstdlib>
 #include <string>
 
 using namespace mps;
@@ -41,6 +42,23 @@ TEST(DictionaryLimits, DeeplyNestedListsAreAnError)
     EXPECT_FOAM_ERROR(Dictionary::readString(text, "system/lists"), "Nesting too deep", "system/lists:2:");
     std::string mixed = repeat("a {", 150) + "x " + repeat("({", 30) + repeat("})", 30) + ";" + repeat("}", 150);
     EXPECT_FOAM_ERROR(Dictionary::readString(mixed, "system/mixed"), "Nesting too deep", "system/mixed:1:");
+    // A variable's brackets count where it is used.
+    std::string copied = "l " + repeat("(", 150) + repeat(")", 150) + ";\nm " + repeat("(", 100) + "$l" +
+                         repeat(")", 100) + ";\n";
+    EXPECT_FOAM_ERROR(Dictionary::readString(copied, "system/copied"), "Nesting too deep", "system/copied:2:");
+}
+
+TEST(DictionaryLimits, EnvironmentVariablesHoldPlainValuesOnly)
+{
+    for (const char* value : {")", "(1 2", "1; b 2", "{ a 1; }", "$HOME"}) {
+        SCOPED_TRACE(value);
+        setenv("MPS_ROBUSTNESS_TEST", value, 1);
+        EXPECT_FOAM_ERROR(Dictionary::readString("a $MPS_ROBUSTNESS_TEST;", "system/env"),
+                          "environment variable MPS_ROBUSTNESS_TEST holds", "system/env:1:3");
+    }
+    setenv("MPS_ROBUSTNESS_TEST", "(1 2) 3", 1);
+    EXPECT_EQ(Dictionary::readString("a $MPS_ROBUSTNESS_TEST;", "system/env").entry("a").tokens().size(), 5u);
+    unsetenv("MPS_ROBUSTNESS_TEST");
 }
 
 TEST(DictionaryLimits, RegexKeywordTooDeepOrTooLongIsRefusedBeforeCompiling)
