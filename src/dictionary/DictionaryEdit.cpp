@@ -47,17 +47,18 @@ bool isBlock(const std::string& value)
     return p != std::string::npos && value[p] == '{';
 }
 
-[[noreturn]] void refuseValue(const std::string& key, const std::string& value, const std::string& why)
+[[noreturn]] void refuseValue(const std::string& key, const std::string& fileName, const std::string& value,
+                              const std::string& why)
 {
-    throw FoamError("Cannot set '" + key + "' to '" + value + "': " + why);
+    throw FoamError("Cannot set '" + key + "' in " + fileName + " to '" + value + "': " + why);
 }
 
 } // namespace
 
-void checkValueText(const std::string& key, const std::string& value)
+void checkValueText(const std::string& key, const std::string& fileName, const std::string& value)
 {
-    if (value.find_first_not_of(" \t\n") == std::string::npos)
-        refuseValue(key, value, "the value is empty; give a value, or remove the entry instead");
+    if (value.find_first_not_of(" \t\r\n") == std::string::npos)
+        refuseValue(key, fileName, value, "the value is empty; give a value, or remove the entry instead");
     auto src = std::make_shared<SourceFile>();
     src->name = "the value of '" + key + "'";
     src->text = value;
@@ -67,28 +68,28 @@ void checkValueText(const std::string& key, const std::string& value)
     bool firstIsBrace = lex.peek().isPunct('{');
     for (Token t = lex.next(); t.kind != Token::Kind::End; t = lex.next()) {
         // Between tokens only blanks: a comment would swallow what follows it in the file.
-        if (value.find_first_not_of(" \t\n", prevEnd) < t.begin)
-            refuseValue(key, value, "comments are not allowed in a value");
+        if (value.find_first_not_of(" \t\r\n", prevEnd) < t.begin)
+            refuseValue(key, fileName, value, "comments are not allowed in a value");
         prevEnd = t.end;
         if (blockEnd != std::string::npos)
-            refuseValue(key, value, "a { ... } value must be the whole value");
+            refuseValue(key, fileName, value, "a { ... } value must be the whole value");
         if (t.isPunct(';') && open.empty())
-            refuseValue(key, value, "a value is one value: ';' would end the entry and start another");
+            refuseValue(key, fileName, value, "a value is one value: ';' would end the entry and start another");
         if (t.isPunct('(') || t.isPunct('{')) open.push_back(t);
         if (t.isPunct(')') || t.isPunct('}')) {
             char want = t.punct == ')' ? '(' : '{';
             if (open.empty() || open.back().punct != want)
-                refuseValue(key, value, std::string("'") + t.punct + "' has no matching '" + want + "'");
+                refuseValue(key, fileName, value, std::string("'") + t.punct + "' has no matching '" + want + "'");
             open.pop_back();
             if (open.empty() && firstIsBrace) blockEnd = t.end;
         }
         if (t.kind == Token::Kind::Directive || t.kind == Token::Kind::Verbatim)
-            refuseValue(key, value, "directives (#...) are not allowed in a value");
+            refuseValue(key, fileName, value, "directives (#...) are not allowed in a value");
     }
-    if (value.find_first_not_of(" \t\n", prevEnd) != std::string::npos)
-        refuseValue(key, value, "comments are not allowed in a value");
+    if (value.find_first_not_of(" \t\r\n", prevEnd) != std::string::npos)
+        refuseValue(key, fileName, value, "comments are not allowed in a value");
     if (!open.empty())
-        refuseValue(key, value, std::string("'") + open.back().punct + "' is never closed");
+        refuseValue(key, fileName, value, std::string("'") + open.back().punct + "' is never closed");
 }
 
 std::string setEntryText(const std::string& text, const std::string& fileName, const std::string& key,
@@ -98,7 +99,7 @@ std::string setEntryText(const std::string& text, const std::string& fileName, c
     auto parts = splitKey(key);
     const Dictionary* d = &top;
     std::size_t i = 0;
-    checkValueText(key, value);
+    checkValueText(key, fileName, value);
     for (; i + 1 < parts.size(); ++i) {
         const Entry* e = d->find(parts[i]);
         if (!e) break;

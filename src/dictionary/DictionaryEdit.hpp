@@ -9,7 +9,7 @@ namespace mps {
 // Throws unless value is exactly one value as it would follow a keyword: not
 // empty, brackets balanced, no ';' outside them, no comments or directives,
 // and a { ... } block only as the whole value.
-void checkValueText(const std::string& key, const std::string& value);
+void checkValueText(const std::string& key, const std::string& fileName, const std::string& value);
 
 // Returns the file text with `key` (scoped with '.' or '/') set to `value`.
 // Missing parent dictionaries are created. Throws when the entry lives in an
