@@ -31,8 +31,15 @@ std::vector<double> readScalarField(const std::string& path);
 void readVectorField(const std::string& path, std::vector<double>& x, std::vector<double>& y);
 std::vector<int> readLabelField(const std::string& path);
 
+// The same readers on text already in memory; name is what errors call it.
+std::vector<double> parseScalarField(const std::string& name, const std::string& text);
+void parseVectorField(const std::string& name, const std::string& text, std::vector<double>& x,
+                      std::vector<double>& y);
+std::vector<int> parseLabelField(const std::string& name, const std::string& text);
+
 // The list size of a field file (className: scalarField, vectorField or
-// labelField), from its head only: cheap on a large file.
+// labelField), from its head only: cheap on a large file. A size larger than
+// the file can hold is an error, before anything is allocated for it.
 long readFieldSize(const std::string& path, const std::string& className);
 
 } // namespace mps

@@ -1,11 +1,35 @@
 #include "Lexer.hpp"
 #include "FoamError.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cstdlib>
 #include <sstream>
 
 namespace mps {
+
+namespace {
+bool isControl(unsigned char c) { return (c < 0x20 && c != '\n' && c != '\t') || c == 0x7f; }
+// UTF-8 continuation bytes do not start a character (nor a column).
+bool startsCharacter(unsigned char c) { return (c & 0xC0) != 0x80; }
+} // namespace
+
+std::string printable(const std::string& text)
+{
+    static const char hex[] = "0123456789abcdef";
+    std::string out;
+    out.reserve(text.size());
+    for (unsigned char c : text) {
+        if (!isControl(c)) {
+            out += static_cast<char>(c);
+            continue;
+        }
+        out += "\\x";
+        out += hex[c >> 4];
+        out += hex[c & 15];
+    }
+    return out;
+}
 
 std::string sourceContext(const std::string& fileName, const std::string& text, int line, int col)
 {
@@ -19,7 +43,35 @@ std::string sourceContext(const std::string& fileName, const std::string& text, 
     if (start == std::string::npos || start > text.size()) return os.str();
     std::size_t stop = text.find('\n', start);
     std::string src = text.substr(start, stop == std::string::npos ? std::string::npos : stop - start);
-    os << "\n    " << src << "\n    " << std::string(col > 1 ? col - 1 : 0, ' ') << '^';
+    if (!src.empty() && src.back() == '\r') src.pop_back();
+    // A long line is quoted only around the column, so that a generated file's
+    // one-line megabyte does not become the message.
+    constexpr int window = 70;
+    auto byteOfColumn = [&](int column) {
+        std::size_t b = 0;
+        for (int c = 1; b < src.size() && c < column; ++c)
+            do ++b; while (b < src.size() && !startsCharacter(static_cast<unsigned char>(src[b])));
+        return b;
+    };
+    if (col > window + 10) {
+        src = "..." + src.substr(byteOfColumn(col - window));
+        col = window + 4;  // the window's first column, after "..."
+    }
+    if (std::size_t end = byteOfColumn(col + window); end < src.size()) src = src.substr(0, end) + "...";
+    // The caret goes under column col of the line as printed: control bytes
+    // shown as \xNN, tabs kept so that the caret lines up with them.
+    std::string shown, pad;
+    int c = 1;
+    for (unsigned char b : src) {
+        std::string piece = printable(std::string(1, static_cast<char>(b)));
+        shown += piece;
+        if (c < col) {
+            if (b == '\t') pad += '\t';
+            else if (startsCharacter(b)) pad += std::string(piece.size(), ' ');
+        }
+        if (startsCharacter(b)) ++c;
+    }
+    os << "\n    " << shown << "\n    " << pad << '^';
     return os.str();
 }
 
@@ -93,14 +145,18 @@ bool isNumberChar(char c)
 }
 } // namespace
 
-Lexer::Lexer(std::shared_ptr<const SourceFile> file) : file_(std::move(file)), s_(file_->text) {}
+Lexer::Lexer(std::shared_ptr<const SourceFile> file) : file_(std::move(file)), s_(file_->text)
+{
+    // A UTF-8 byte-order mark (editors on Windows write one) is not text.
+    if (s_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
+}
 
 void Lexer::advance()
 {
     if (s_[pos_] == '\n') {
         ++line_;
         col_ = 1;
-    } else {
+    } else if (startsCharacter(static_cast<unsigned char>(s_[pos_]))) {
         ++col_;
     }
     ++pos_;
@@ -249,8 +305,20 @@ Token Lexer::readWord(std::size_t begin)
         advance();
     }
     if (pos_ == begin) fail(std::string("unexpected character '") + s_[pos_] + "'", tokLine_, tokCol_);
+    // "a(b" would swallow the ')' after it once written next to one: as
+    // OpenFOAM has it, a word holds balanced parentheses only.
+    if (depth > 0)
+        fail("the word '" + s_.substr(begin, pos_ - begin) + "' has a '(' that is never closed: a word may "
+             "hold balanced parentheses only, such as div(phi,U)",
+             tokLine_, tokCol_);
     Token t = make(Token::Kind::Word, begin);
     t.text = s_.substr(begin, pos_ - begin);
+    // Invisible, and it would not survive being written at the start of a file.
+    if (std::size_t bom = t.text.find("\xEF\xBB\xBF"); bom != std::string::npos)
+        fail("a byte-order mark (U+FEFF, invisible) inside the word '" + t.text +
+                 "': delete it (were two files joined together?)",
+             tokLine_, tokCol_ + static_cast<int>(std::count_if(t.text.begin(), t.text.begin() + static_cast<long>(bom),
+                                                                [](char c) { return startsCharacter(static_cast<unsigned char>(c)); })));
     return t;
 }
 
