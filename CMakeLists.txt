@@ -21,6 +21,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# hypre (BoomerAMG) is built with MPI: a serial run is a singleton MPI process.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, no C++ bindings
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_path(HYPRE_INCLUDE_DIR HYPRE.h PATH_SUFFIXES hypre REQUIRED)
+find_library(HYPRE_LIBRARY HYPRE REQUIRED)
 
 add_compile_definitions(MPSFOAM_VERSION="${PROJECT_VERSION}")
 

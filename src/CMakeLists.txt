@@ -15,6 +15,8 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
 if(CORE_SOURCES)
   add_library(mpsCore SHARED ${CORE_SOURCES})
   target_include_directories(mpsCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR})
+  target_include_directories(mpsCore PRIVATE ${HYPRE_INCLUDE_DIR})
+  target_link_libraries(mpsCore PRIVATE ${HYPRE_LIBRARY} MPI::MPI_CXX)
   target_link_libraries(mpsCore PUBLIC mpsFramework Eigen3::Eigen OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY}
     VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
   install(TARGETS mpsCore LIBRARY DESTINATION lib)

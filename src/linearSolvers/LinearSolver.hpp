@@ -32,6 +32,10 @@ public:
     SolverPerformance solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x);
 
     const std::string& name() const { return name_; }
+    // One line for the run's header, e.g. the preconditioner and its settings.
+    virtual std::string describe() const { return name_; }
+    // Statistics for the end of the run ("" when there are none).
+    virtual std::string summary() const { return ""; }
 
 protected:
     explicit LinearSolver(const Dictionary& dict, std::string name);

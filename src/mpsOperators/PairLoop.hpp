@@ -37,7 +37,8 @@ inline bool anyPair(const std::vector<double>& x, const std::vector<double>& y, 
                     std::size_t i, double re, Stop&& stop, std::size_t jEnd = allNeighbours)
 {
     const double re2 = re * re, xi = x[i], yi = y[i];
-    for (const int* it = nl.begin(i); it != nl.end(i); ++it) {
+    const NeighbourList::Row row = nl.row(i, re);
+    for (const int* it = row.first; it != row.last; ++it) {
         const auto j = static_cast<std::size_t>(*it);
         if (j >= jEnd) break;
         const double dx = x[j] - xi, dy = y[j] - yi, r2 = dx * dx + dy * dy;

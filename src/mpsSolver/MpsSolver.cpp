@@ -170,7 +170,7 @@ void MpsSolver::printSetup(std::ostream& os) const
        << "ppeSourceModel         " << source_->describe() << '\n'
        << "freeSurfaceModel       " << freeSurface_->describe() << '\n'
        << "pressureGradientModel  " << gradient_->describe() << '\n'
-       << "p solver               " << solver_->name() << '\n';
+       << "p solver               " << solver_->describe() << '\n';
     os << "Active effects:\n    gravity (" << phys_.g.x << ' ' << phys_.g.y << ") m/s^2\n    pressure (PPE)\n";
     if (viscosityActive()) os << "    viscosity, nu = " << phys_.nu << " m^2/s\n";
     if (motionActive()) os << "    tank motion, " << motion_->describe() << '\n';
@@ -199,8 +199,10 @@ void MpsSolver::step()
     lastGoodIndex_ = time_.timeIndex() - 1;
     lastGoodDeltaT_ = dt;
 
-    searchNeighbours();
-    if (motionActive()) moveBoundary(time_.value());
+    if (motionActive()) {
+        moveBoundary(time_.value());
+        rebuildIfMovedTooFar();
+    }
     explicitStep(dt);
     if (settings_.collision) collide(dt);
     rebuildIfMovedTooFar();
@@ -211,6 +213,8 @@ void MpsSolver::step()
     solvePressure();
     correct(dt);
     checkSafetyLimits();
+    // Kept across steps while complete, for the function objects and the next step.
+    rebuildIfMovedTooFar();
     ++steps_;
 }
 
@@ -218,14 +222,18 @@ void MpsSolver::searchNeighbours()
 {
     auto s = profile_.time(Stage::neighbourSearch);
     const Particles& P = f_.particles;
-    double re = std::max({params_.reNumberDensity, params_.reGradient, params_.reLaplacian});
-    f_.neighbours.build(P.x, P.y, P.nUnknowns(), re + settings_.neighbourSkin * params_.l0);
+    const double skin = settings_.neighbourSkin * params_.l0;
+    const double re = std::max({params_.reNumberDensity, params_.reGradient, params_.reLaplacian});
+    f_.neighbours.build(P.x, P.y, P.nUnknowns(), re + skin);
+    const double near = std::max(params_.reNumberDensity, params_.reGradient);
+    if (near < re) f_.neighbours.buildNear(P.x, P.y, near + skin, near);
 }
 
 void MpsSolver::rebuildIfMovedTooFar()
 {
-    // The list holds pairs within re + skin at the step's start; it stays
-    // complete while no particle has moved more than skin/2 since.
+    // The list holds pairs within re + skin at its build; it stays complete
+    // (every pair within re is in it) while no particle has moved more than
+    // skin/2 since, so it is kept across steps until one has.
     const Particles& P = f_.particles;
     const auto& bx = f_.neighbours.builtX();
     const auto& by = f_.neighbours.builtY();

@@ -68,6 +68,7 @@ public:
     const MpsSettings& settings() const { return settings_; }
     const StageProfile& profile() const { return profile_; }
     const SolverPerformance& lastSolve() const { return lastSolve_; }
+    const LinearSolver& pressureSolver() const { return *solver_; }
     double maxSpeed() const;
     long totalSolverIterations() const { return totalIterations_; }
     long steps() const { return steps_; }

@@ -59,55 +59,69 @@ void NeighbourList::build(const std::vector<double>& x, const std::vector<double
         throw FoamError("Neighbour search: " + std::to_string(x.size()) + " x, " + std::to_string(y.size()) +
                         " y coordinates for " + std::to_string(nRows) + " rows");
     radius_ = radius;
+    nearServes_ = -1;
     binParticles(x, y);
     bx_.assign(x.begin(), x.end());
     by_.assign(y.begin(), y.end());
     const double r2 = radius * radius;
     start_.resize(nRows + 1);
-    count_.resize(nRows);
 
-    auto cellRange = [&](std::size_t i, int& x0, int& x1, int& y0, int& y1) {
-        int cx = cellOf_[i] % ncx_, cy = cellOf_[i] / ncx_;
-        x0 = std::max(cx - 1, 0);
-        x1 = std::min(cx + 1, ncx_ - 1);
-        y0 = std::max(cy - 1, 0);
-        y1 = std::min(cy + 1, ncy_ - 1);
-    };
-    // Candidates: everything in the 3x3 cells, an upper bound of the row.
-    start_[0] = 0;
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < nRows; ++i) {
-        int x0, x1, y0, y1;
-        cellRange(i, x0, x1, y0, y1);
-        std::size_t c = 0;
-        for (int jy = y0; jy <= y1; ++jy)
-            c += static_cast<std::size_t>(cellStart_[static_cast<std::size_t>(jy * ncx_ + x1) + 1] -
-                                          cellStart_[static_cast<std::size_t>(jy * ncx_ + x0)]);
-        start_[i + 1] = c;
-    }
-    for (std::size_t i = 0; i < nRows; ++i) start_[i + 1] += start_[i];
-    if (idx_.size() < start_[nRows]) idx_.resize(start_[nRows] + start_[nRows] / 8);
-
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < nRows; ++i) {
-        int x0, x1, y0, y1;
-        cellRange(i, x0, x1, y0, y1);
-        int* out = idx_.data() + start_[i];
-        int* first = out;
+    // Calls visit(j) for every j within radius of i, over the 3x3 cells.
+    auto forEachWithin = [&](std::size_t i, auto&& visit) {
+        const int cx = cellOf_[i] % ncx_, cy = cellOf_[i] / ncx_;
+        const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, ncx_ - 1);
+        const int y0 = std::max(cy - 1, 0), y1 = std::min(cy + 1, ncy_ - 1);
         const double xi = x[i], yi = y[i];
         for (int jy = y0; jy <= y1; ++jy) {
             // The cells of one grid row are contiguous in the sorted list.
-            int k0 = cellStart_[static_cast<std::size_t>(jy * ncx_ + x0)];
-            int k1 = cellStart_[static_cast<std::size_t>(jy * ncx_ + x1) + 1];
+            const int k0 = cellStart_[static_cast<std::size_t>(jy * ncx_ + x0)];
+            const int k1 = cellStart_[static_cast<std::size_t>(jy * ncx_ + x1) + 1];
             for (int k = k0; k < k1; ++k) {
-                int j = sorted_[static_cast<std::size_t>(k)];
-                double dx = x[static_cast<std::size_t>(j)] - xi, dy = y[static_cast<std::size_t>(j)] - yi;
-                if (dx * dx + dy * dy < r2 && static_cast<std::size_t>(j) != i) *out++ = j;
+                const int j = sorted_[static_cast<std::size_t>(k)];
+                const double dx = x[static_cast<std::size_t>(j)] - xi, dy = y[static_cast<std::size_t>(j)] - yi;
+                if (dx * dx + dy * dy < r2 && static_cast<std::size_t>(j) != i) visit(j);
             }
         }
-        std::sort(first, out);
-        count_[i] = static_cast<std::size_t>(out - first);
+    };
+    start_[0] = 0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < nRows; ++i) {
+        std::size_t c = 0;
+        forEachWithin(i, [&](int) { ++c; });
+        start_[i + 1] = c;
     }
+    for (std::size_t i = 0; i < nRows; ++i) start_[i + 1] += start_[i];
+    idx_.resize(start_[nRows]);
+
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < nRows; ++i) {
+        int* first = idx_.data() + start_[i];
+        int* out = first;
+        forEachWithin(i, [&](int j) { *out++ = j; });
+        std::sort(first, out);
+    }
+}
+
+void NeighbourList::buildNear(const std::vector<double>& x, const std::vector<double>& y, double radius, double serves)
+{
+    const std::size_t nRows = rows();
+    const double r2 = radius * radius;
+    auto within = [&](std::size_t i, int j) {
+        const double dx = x[static_cast<std::size_t>(j)] - x[i], dy = y[static_cast<std::size_t>(j)] - y[i];
+        return dx * dx + dy * dy < r2;
+    };
+    nearStart_.resize(nRows + 1);
+    nearStart_[0] = 0;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < nRows; ++i)
+        nearStart_[i + 1] = static_cast<std::size_t>(std::count_if(begin(i), end(i), [&](int j) { return within(i, j); }));
+    for (std::size_t i = 0; i < nRows; ++i) nearStart_[i + 1] += nearStart_[i];
+    nearIdx_.resize(nearStart_[nRows]);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < nRows; ++i)
+        std::copy_if(begin(i), end(i), nearIdx_.begin() + static_cast<std::ptrdiff_t>(nearStart_[i]),
+                     [&](int j) { return within(i, j); });
+    nearServes_ = serves;
 }
 
 } // namespace mps

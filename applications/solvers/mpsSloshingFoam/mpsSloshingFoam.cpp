@@ -87,6 +87,7 @@ int run(int argc, char** argv)
     solver.profile().print(std::cout);
     std::cout << "\nSteps " << solver.steps() << ", mean PPE iterations "
               << (solver.steps() ? double(solver.totalSolverIterations()) / double(solver.steps()) : 0.0) << "\n";
+    if (const std::string s = solver.pressureSolver().summary(); !s.empty()) std::cout << s << '\n';
     std::cout << "WallTime = " << std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()
               << " s\n";
     std::cout << "\nEnd\n\n" << std::flush;
