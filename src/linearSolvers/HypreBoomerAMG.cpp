@@ -59,7 +59,10 @@ const std::map<std::string, int> interpolations{{"classical", 0}, {"direct", 3},
 // that read the current matrix's diagonal at each cycle: the l1 and Chebyshev
 // smoothers keep data from the setup and diverge when a reused hierarchy
 // meets rows that changed (a particle leaving the surface).
-const std::map<std::string, int> smoothers{{"jacobi", 0}, {"symmetricGaussSeidel", 6}};
+// GaussSeidel: forward sweeps going down, backward coming up (a symmetric
+// cycle at half the cost of symmetric sweeps at every level).
+constexpr int forwardBackwardGS = -1;
+const std::map<std::string, int> smoothers{{"jacobi", 0}, {"symmetricGaussSeidel", 6}, {"GaussSeidel", forwardBackwardGS}};
 
 std::string nameOf(const std::map<std::string, int>& codes, int code)
 {
@@ -78,7 +81,7 @@ BoomerAMGSettings BoomerAMGSettings::read(const Dictionary& dict)
                                                          "strongThreshold must be in [0, 1); 0.25 suits 2D");
     s.coarsening = codeOf(dict, "coarsening", coarsenings, "HMIS");
     s.interpolation = codeOf(dict, "interpolation", interpolations, "extendedI");
-    s.relaxation = codeOf(dict, "smoother", smoothers, "symmetricGaussSeidel");
+    s.relaxation = codeOf(dict, "smoother", smoothers, "GaussSeidel");
     const auto positive = [](const int& v) { return v > 0; };
     const auto nonNegative = [](const int& v) { return v >= 0; };
     s.sweeps = dict.getCheckedOrDefault<int>("sweeps", s.sweeps, positive, "sweeps must be > 0");
@@ -200,7 +203,12 @@ int HypreBoomerAMGCG::solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eig
         HYPRE_BoomerAMGSetInterpType(m.amg, settings_.interpolation);
         HYPRE_BoomerAMGSetPMaxElmts(m.amg, settings_.truncation);
         HYPRE_BoomerAMGSetAggNumLevels(m.amg, settings_.aggressiveLevels);
-        HYPRE_BoomerAMGSetRelaxType(m.amg, settings_.relaxation);
+        if (settings_.relaxation == forwardBackwardGS) {
+            HYPRE_BoomerAMGSetCycleRelaxType(m.amg, 3, 1);
+            HYPRE_BoomerAMGSetCycleRelaxType(m.amg, 4, 2);
+        } else {
+            HYPRE_BoomerAMGSetRelaxType(m.amg, settings_.relaxation);
+        }
         HYPRE_BoomerAMGSetCycleRelaxType(m.amg, 9, 3);  // Gaussian elimination on the coarsest level
         HYPRE_BoomerAMGSetNumSweeps(m.amg, settings_.sweeps);
         HYPRE_BoomerAMGSetup(m.amg, pA, pb, px);

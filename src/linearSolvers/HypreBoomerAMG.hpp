@@ -4,7 +4,7 @@
 //     solvers { p { solver PCG; preconditioner BoomerAMG; ... } }
 // with the multigrid's knobs in an optional sub-dictionary
 //     BoomerAMG { strongThreshold 0.25; coarsening HMIS; interpolation extendedI;
-//                 smoother symmetricGaussSeidel; sweeps 1; truncation 4;
+//                 smoother GaussSeidel; sweeps 1; truncation 4;
 //                 aggressiveLevels 0; reuse 10; reuseIterationGrowth 1.5; }
 // The hierarchy is the expensive part: it is kept for up to `reuse` solves
 // while the matrix changes slowly (any fixed SPD preconditioner keeps CG
@@ -21,7 +21,7 @@ struct BoomerAMGSettings {
     double strongThreshold = 0.25;
     int coarsening = 10;      // hypre's coarsen type (HMIS)
     int interpolation = 6;    // hypre's interp type (extended+i)
-    int relaxation = 6;       // hypre's relax type (symmetric hybrid Gauss-Seidel)
+    int relaxation = -1;      // forward Gauss-Seidel down, backward up (see smoothers)
     int sweeps = 1;
     int truncation = 4;       // interpolation entries per row (Pmax)
     int aggressiveLevels = 0;

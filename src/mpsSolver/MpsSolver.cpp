@@ -288,36 +288,10 @@ void MpsSolver::detectFreeSurface()
 
 void MpsSolver::zeroDetachedGroups()
 {
-    // Each connected group of PPE unknowns must touch a p = 0 particle, or the
-    // matrix is singular; a group that does not (a blob the detector missed)
-    // is set to p = 0.
     auto s = profile_.time(Stage::freeSurface);
     const Particles& P = f_.particles;
-    const std::size_t n = P.nUnknowns();
-    const double re = laplacian_->radius();
-    std::fill(group_.begin(), group_.end(), -1);
-    int g = 0;
-    for (std::size_t seed = 0; seed < n; ++seed) {
-        if (f_.surface[seed] || group_[seed] >= 0) continue;
-        bool anchored = false;
-        std::size_t head = 0, tail = 0;
-        queue_[tail++] = static_cast<int>(seed);
-        group_[seed] = g;
-        while (head < tail) {
-            std::size_t i = static_cast<std::size_t>(queue_[head++]);
-            forEachPair(P.x, P.y, f_.neighbours, i, re, [&](const Pair& p) {
-                if (f_.surface[p.j]) {
-                    anchored = true;
-                } else if (group_[p.j] < 0) {
-                    group_[p.j] = g;
-                    queue_[tail++] = static_cast<int>(p.j);
-                }
-            }, n);
-        }
-        if (!anchored)
-            for (std::size_t k = 0; k < tail; ++k) f_.surface[static_cast<std::size_t>(queue_[k])] = 1;
-        ++g;
-    }
+    detachedGroups_.flag(P.x, P.y, f_.neighbours, P.nUnknowns(), laplacian_->radius(),
+                         std::min(params_.reNumberDensity, params_.reGradient), f_.surface);
 }
 
 } // namespace mps

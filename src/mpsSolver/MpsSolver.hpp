@@ -9,6 +9,7 @@
 #include "mpsFields/MpsFields.hpp"
 #include "StartChecks.hpp"
 #include "caseIO/Time.hpp"
+#include "freeSurface/DetachedGroups.hpp"
 #include "freeSurface/FreeSurfaceModel.hpp"
 #include "linearSolvers/LinearSolver.hpp"
 #include "motion/MotionModel.hpp"
@@ -129,7 +130,7 @@ private:
     std::vector<double> x0_, y0_;        // rest positions of wall and dummy particles
     std::vector<int> dummyWall_;         // nearest wall particle of each dummy
     std::vector<double> lapU_, lapV_, gx_, gy_, du_, dv_, b_;
-    std::vector<int> group_, queue_;
+    DetachedGroups detachedGroups_;
     SparseMatrix A_;
     Eigen::VectorXd rhs_, sol_;
     SolverPerformance lastSolve_;

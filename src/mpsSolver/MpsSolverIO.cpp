@@ -92,8 +92,6 @@ void MpsSolver::readStartTime()
     du_.assign(nf, 0);
     dv_.assign(nf, 0);
     b_.assign(nu, 0);
-    group_.assign(nu, -1);
-    queue_.assign(nu, 0);
     rhs_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nu));
     sol_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nu));
     lastGood_ = P;

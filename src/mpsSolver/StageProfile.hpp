@@ -34,7 +34,8 @@ public:
     Scope time(Stage s) { return Scope(*this, s); }
     double seconds(Stage s) const { return seconds_[static_cast<std::size_t>(s)]; }
     long calls(Stage s) const { return calls_[static_cast<std::size_t>(s)]; }
-    void print(std::ostream& os) const;
+    // Seconds, share, calls and milliseconds per step of each stage.
+    void print(std::ostream& os, long steps) const;
 
 private:
     std::array<double, static_cast<std::size_t>(Stage::count)> seconds_{};

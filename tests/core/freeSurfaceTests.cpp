@@ -1,9 +1,12 @@
 // Free-surface detectors on layouts whose surface is known.
 
 #include "TestCase.hpp"
+#include "freeSurface/DetachedGroups.hpp"
 #include "freeSurface/FreeSurfaceModel.hpp"
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 using namespace mps;
 
@@ -174,4 +177,79 @@ TEST(SurfaceVector, WallParticlesAreJudgedByNumberDensity)
     int differ = 0;
     for (std::size_t i = P.nFluid; i < P.nUnknowns(); ++i) differ += f.surface[i] != byDensity[i];
     EXPECT_GT(differ, 0) << "wallParticles surfaceVector applies |F| to wall particles";
+}
+
+namespace {
+
+// The groups by a plain serial breadth-first search, the definition.
+std::vector<char> detachedByBfs(const std::vector<double>& x, const std::vector<double>& y, std::size_t n, double re,
+                                std::vector<char> surface)
+{
+    std::vector<int> group(n, -1);
+    std::vector<char> flagged = surface;
+    for (std::size_t seed = 0; seed < n; ++seed) {
+        if (surface[seed] || group[seed] >= 0) continue;
+        std::vector<std::size_t> members{seed};
+        group[seed] = static_cast<int>(seed);
+        bool anchored = false;
+        for (std::size_t h = 0; h < members.size(); ++h) {
+            const std::size_t i = members[h];
+            for (std::size_t j = 0; j < n; ++j) {
+                const double d2 = (x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]);
+                if (j == i || d2 >= re * re) continue;
+                if (surface[j]) anchored = true;
+                else if (group[j] < 0) { group[j] = static_cast<int>(seed); members.push_back(j); }
+            }
+        }
+        if (!anchored)
+            for (std::size_t m : members) flagged[m] = 1;
+    }
+    return flagged;
+}
+
+} // namespace
+
+TEST(DetachedGroups, FlagsExactlyTheGroupsWithNoSurfaceNeighbour)
+{
+    // Islands of particles scattered over a plane, a few flagged surface at
+    // random: the parallel union-find must flag exactly the islands the
+    // breadth-first search finds unanchored, on any thread count.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<double> x, y;
+    for (int island = 0; island < 60; ++island) {
+        const double cx = u(rng), cy = u(rng);
+        const int size = 1 + static_cast<int>(40 * u(rng));
+        for (int k = 0; k < size; ++k) {
+            x.push_back(cx + 0.03 * u(rng));
+            y.push_back(cy + 0.03 * u(rng));
+        }
+    }
+    const std::size_t total = x.size(), n = total - 20;  // the last 20: dummies, never in a group
+    std::vector<char> surface(n, 0);
+    for (std::size_t i = 0; i < n; ++i) surface[i] = u(rng) < 0.01;
+    const double re = 0.012;
+    mps::NeighbourList nl;
+    nl.build(x, y, n, re);
+    const std::vector<char> expected = detachedByBfs(x, y, n, re, surface);
+    mps::DetachedGroups groups;
+    std::vector<char> flagged = surface;
+    const long count = groups.flag(x, y, nl, n, re, 0.5 * re, flagged);
+    EXPECT_EQ(flagged, expected);
+    long newlyFlagged = 0, anchoredLeft = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        newlyFlagged += flagged[i] && !surface[i];
+        anchoredLeft += !flagged[i];
+    }
+    EXPECT_EQ(count, newlyFlagged);
+    EXPECT_GT(newlyFlagged, 100) << "the cloud must have detached islands to test";
+    EXPECT_GT(anchoredLeft, 100) << "and anchored ones";
+    // A second call on the flagged state finds nothing more.
+    EXPECT_EQ(groups.flag(x, y, nl, n, re, 0.5 * re, flagged), 0);
+    // Some islands are unanchored at 0.5 re, so the first call searched again at re.
+    EXPECT_GE(groups.fullSearches(), 1);
+    // One pass at re (reNear = re) gives the same groups.
+    std::vector<char> direct = surface;
+    EXPECT_EQ(mps::DetachedGroups().flag(x, y, nl, n, re, re, direct), count);
+    EXPECT_EQ(direct, expected);
 }

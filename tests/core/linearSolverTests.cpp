@@ -62,7 +62,82 @@ INSTANTIATE_TEST_SUITE_P(PressureSolvers, EachSolver,
                                            "solver PCG; preconditioner none;",
                                            "solver PBiCGStab; preconditioner diagonal;",
                                            "solver PBiCGStab; preconditioner incompleteLUT;",
-                                           "solver CHOLMOD;"));
+                                           "solver CHOLMOD;",
+                                           "solver PCG; preconditioner BoomerAMG;",
+                                           "solver PCG; preconditioner { preconditioner BoomerAMG; "
+                                           "smoother symmetricGaussSeidel; coarsening PMIS; reuse 1; }"));
+
+namespace {
+
+int iterations(const std::string& dict, int n)
+{
+    SparseMatrix A = poisson(n);
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows()), x = Eigen::VectorXd::Zero(A.rows());
+    SolverPerformance perf = solver(dict + " tolerance 1e-8; maxIter 10000;")->solve(A, b, x);
+    EXPECT_TRUE(perf.converged) << dict << " n " << n;
+    return perf.iterations;
+}
+
+} // namespace
+
+TEST(BoomerAMG, IterationsDoNotGrowWithTheGrid)
+{
+    // Multigrid's point: the iteration count of a Poisson solve is bounded
+    // as the grid is refined, where Jacobi-preconditioned CG's doubles with
+    // each halving of the spacing (measured: 5 and 6 against 73 and 297).
+    const int amg40 = iterations("solver PCG; preconditioner BoomerAMG;", 40);
+    const int amg160 = iterations("solver PCG; preconditioner BoomerAMG;", 160);
+    const int jacobi40 = iterations("solver PCG; preconditioner diagonal;", 40);
+    const int jacobi160 = iterations("solver PCG; preconditioner diagonal;", 160);
+    std::cout << "iterations n = 40 / 160: BoomerAMG " << amg40 << " / " << amg160 << ", diagonal " << jacobi40
+              << " / " << jacobi160 << '\n';
+    EXPECT_LE(amg40, 12);
+    EXPECT_LE(amg160, amg40 + 3);
+    EXPECT_GT(jacobi160, 3 * jacobi40);
+}
+
+TEST(BoomerAMG, ReusedHierarchySolvesEachChangedMatrixExactly)
+{
+    // A hierarchy built for one matrix preconditions the next ones (the
+    // pressure matrix of later steps); the answers must still be those of
+    // each new matrix, and the hierarchy is rebuilt every `reuse` solves.
+    auto amg = solver("solver PCG; preconditioner { preconditioner BoomerAMG; reuse 3; reuseIterationGrowth 100; } "
+                      "tolerance 1e-10; maxIter 500;");
+    auto direct = solver("solver CHOLMOD;");
+    SparseMatrix A = poisson(30);
+    Eigen::VectorXd b = Eigen::VectorXd::Random(A.rows()), x = Eigen::VectorXd::Zero(A.rows());
+    for (int k = 0; k < 7; ++k) {
+        for (int i = 0; i < A.outerSize(); ++i)
+            for (SparseMatrix::InnerIterator it(A, i); it; ++it)
+                if (it.row() == it.col()) it.valueRef() *= 1.02;  // a slowly changing diagonal
+        Eigen::VectorXd exact = Eigen::VectorXd::Zero(A.rows());
+        direct->solve(A, b, exact);
+        SolverPerformance perf = amg->solve(A, b, x);
+        EXPECT_TRUE(perf.converged) << "solve " << k;
+        EXPECT_LE((x - exact).norm() / exact.norm(), 1e-8) << "solve " << k;
+    }
+    EXPECT_NE(amg->summary().find("3 hierarchy setups"), std::string::npos) << amg->summary();  // solves 1, 4, 7
+}
+
+TEST(BoomerAMG, BadKnobNamesTheKeyAndTheValidChoices)
+{
+    try {
+        solver("solver PCG; preconditioner { preconditioner BoomerAMG; smoother chebyshev; }");
+        FAIL();
+    } catch (const FoamError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("smoother"), std::string::npos) << m;
+        EXPECT_NE(m.find("symmetricGaussSeidel"), std::string::npos) << m;
+    }
+    try {
+        solver("solver PCG; preconditioner { preconditioner BoomerAMG; strongThreshold 1.5; }");
+        FAIL();
+    } catch (const FoamError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("strongThreshold"), std::string::npos) << m;
+        EXPECT_NE(m.find("[0, 1)"), std::string::npos) << m;
+    }
+}
 
 TEST(LinearSolver, TooFewIterationsIsReportedNotHidden)
 {

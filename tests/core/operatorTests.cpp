@@ -180,3 +180,35 @@ INSTANTIATE_TEST_SUITE_P(Layouts, OperatorAccuracy,
                          ::testing::Values(OperatorCase{0.0, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10, 1e-10},
                                            OperatorCase{0.1, 0.10, 0.25, 0.25, 0.90, 0.07, 0.20}),
                          [](const auto& info) { return info.param.perturbation == 0 ? "lattice" : "perturbed10pc"; });
+
+TEST(NeighbourList, RowsHoldExactlyThePairsWithinTheRadiusAndTheNearTierItsOwn)
+{
+    // A disordered cloud: every row must hold exactly the particles within
+    // the radius (no slack, no miss), in index order; the near tier exactly
+    // those within its radius, served to queries up to its `serves` radius.
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 0.3);
+    std::vector<double> x(2000), y(2000);
+    for (std::size_t i = 0; i < x.size(); ++i) { x[i] = u(rng); y[i] = u(rng); }
+    const double R = 0.025, r = 0.012, serves = 0.010;
+    mps::NeighbourList nl;
+    nl.build(x, y, 1500, R);
+    nl.buildNear(x, y, r, serves);
+    ASSERT_EQ(nl.rows(), 1500u);
+    for (std::size_t i = 0; i < nl.rows(); ++i) {
+        std::vector<int> far, near;
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            const double d2 = (x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]);
+            if (j == i) continue;
+            if (d2 < R * R) far.push_back(static_cast<int>(j));
+            if (d2 < r * r) near.push_back(static_cast<int>(j));
+        }
+        ASSERT_EQ(std::vector<int>(nl.begin(i), nl.end(i)), far) << "row " << i;
+        const auto n = nl.row(i, serves);
+        ASSERT_EQ(std::vector<int>(n.first, n.last), near) << "near row " << i;
+        const auto f = nl.row(i, serves * 1.01);  // beyond what the tier serves: the full row
+        ASSERT_EQ(f.first, nl.begin(i));
+    }
+    nl.build(x, y, 1500, R);  // a rebuild discards the near tier
+    EXPECT_EQ(nl.row(0, serves).first, nl.begin(0));
+}

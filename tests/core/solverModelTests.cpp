@@ -154,3 +154,38 @@ TEST(BadInput, DivergingSolveIsAnErrorNotSilence)
         EXPECT_NE(m.find("solvers.p.maxIter"), std::string::npos) << m;
     }
 }
+
+TEST(NeighbourList, KeptAcrossStepsGivesTheResultsOfARebuildEveryStep)
+{
+    // The list is kept while no particle has moved half its skin; a kept
+    // list must visit exactly the pairs a fresh one would, in the same
+    // order, so the run is bit for bit the one that rebuilds every step
+    // (skin 0). A swaying tank, so walls move too.
+    auto sway = [](const std::string& dir) {
+        std::ofstream(dir + "/constant/motionProperties")
+            << "solidBodyMotionFunction oscillatingLinearMotion;\n"
+               "oscillatingLinearMotionCoeffs { amplitude (0.02 0 0); omega 8; }\n";
+    };
+    std::string kept = preparedCase("listKept", {}, {}, 0.3);
+    std::string fresh = preparedCase("listFresh", {}, {{"MPS.neighbourSkin", "0"}}, 0.3);
+    sway(kept);
+    sway(fresh);
+    std::vector<double> p[2], x[2];
+    long builds[2] = {0, 0}, steps[2] = {0, 0};
+    int k = 0;
+    for (const std::string& dir : {kept, fresh}) {
+        mpsTest::runCase(dir, [&](const MpsSolver& s, const Time&) {
+            p[k] = s.fields().particles.p;
+            x[k] = s.fields().particles.x;
+            builds[k] = s.profile().calls(Stage::neighbourSearch);
+            steps[k] = s.steps();
+        });
+        ++k;
+    }
+    std::cout << "list builds: kept " << builds[0] << ", fresh " << builds[1] << " in " << steps[0] << " steps\n";
+    ASSERT_EQ(steps[0], steps[1]);
+    EXPECT_LT(builds[0], steps[0] / 2) << "the list was not kept";
+    EXPECT_GE(builds[1], steps[1]) << "skin 0 rebuilds at every step";
+    EXPECT_EQ(p[0], p[1]);
+    EXPECT_EQ(x[0], x[1]);
+}

@@ -8,6 +8,11 @@
 #include "functionObjects/FunctionObject.hpp"
 #include "mpsSolver/MpsSolver.hpp"
 
+#include <sys/resource.h>
+
+#include <omp.h>
+
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <iostream>
@@ -84,10 +89,16 @@ int run(int argc, char** argv)
         }
         if (runTime.readIfModified()) rereadProgressInterval(runTime, progress);
     }
-    solver.profile().print(std::cout);
+    solver.profile().print(std::cout, solver.steps());
     std::cout << "\nSteps " << solver.steps() << ", mean PPE iterations "
               << (solver.steps() ? double(solver.totalSolverIterations()) / double(solver.steps()) : 0.0) << "\n";
     if (const std::string s = solver.pressureSolver().summary(); !s.empty()) std::cout << s << '\n';
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);  // ru_maxrss: kB on Linux
+    const double particles = static_cast<double>(std::max<std::size_t>(solver.fields().particles.size(), 1));
+    std::cout << "Peak memory = " << static_cast<double>(usage.ru_maxrss) / 1024.0 << " MB ("
+              << 1024.0 * static_cast<double>(usage.ru_maxrss) / particles << " bytes per particle), threads "
+              << omp_get_max_threads() << "\n";
     std::cout << "WallTime = " << std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count()
               << " s\n";
     std::cout << "\nEnd\n\n" << std::flush;
