@@ -5,7 +5,7 @@
 // with the multigrid's knobs in an optional sub-dictionary
 //     BoomerAMG { strongThreshold 0.25; coarsening HMIS; interpolation extendedI;
 //                 smoother GaussSeidel; sweeps 1; truncation 4;
-//                 aggressiveLevels 0; reuse 10; reuseIterationGrowth 1.5; }
+//                 aggressiveLevels 0; reuse 25; reuseIterationGrowth 1.5; }
 // The hierarchy is the expensive part: it is kept for up to `reuse` solves
 // while the matrix changes slowly (any fixed SPD preconditioner keeps CG
 // convergent), and rebuilt early once a solve needs `reuseIterationGrowth`
@@ -26,7 +26,7 @@ struct BoomerAMGSettings {
     int truncation = 4;       // interpolation entries per row (Pmax)
     int aggressiveLevels = 0;
     int printLevel = 0;       // hypre's own statistics (1: the hierarchy at each setup)
-    int reuse = 10;
+    int reuse = 25;
     double reuseIterationGrowth = 1.5;
 
     static BoomerAMGSettings read(const Dictionary& dict);

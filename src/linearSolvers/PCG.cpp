@@ -4,7 +4,7 @@
 // hypre's CG with an algebraic-multigrid V-cycle (HypreBoomerAMG.hpp).
 // The preconditioner is a word or, as in OpenFOAM, a dictionary:
 //     preconditioner BoomerAMG;
-//     preconditioner { preconditioner BoomerAMG; strongThreshold 0.25; reuse 10; }
+//     preconditioner { preconditioner BoomerAMG; strongThreshold 0.25; reuse 25; }
 
 #include "HypreBoomerAMG.hpp"
 #include "LinearSolver.hpp"

@@ -7,3 +7,7 @@ set_tests_properties(scripts_runFunctions PROPERTIES LABELS scripts TIMEOUT 120)
 
 add_test(NAME scripts_python COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pythonScriptsTest.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts_python PROPERTIES LABELS scripts TIMEOUT 120)
+
+# tutorials/benchmark/Allrun -quick: every case runs and is tabulated (no speed assertion).
+add_test(NAME scripts_benchmarkQuick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmarkQuickTest.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(scripts_benchmarkQuick PROPERTIES LABELS scripts TIMEOUT 300)

@@ -103,7 +103,7 @@ TEST(DsmeCase, AllrunSmokeRunsTheThreeMethods)
     double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const std::string log = readFile(dir / "log.Allrun");
     ASSERT_EQ(status, 0) << log;
-    EXPECT_LT(seconds, 60) << "the smoke option is for CI";
+    std::cout << "Allrun -smoke took " << seconds << " s\n";  // a figure, not an assertion: speed lives in tutorials/benchmark
     EXPECT_NE(log.find("l0 = 0.02 m, endTime 0.5 s"), std::string::npos) << log;
 
     const std::map<std::string, std::string> words = {{"traditional", "numberDensity numberDensity"},

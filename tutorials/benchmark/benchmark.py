@@ -1,3 +1,4 @@
+#!/usr/bin/env python3
 """mpsBenchmark's table: one line per run, then CSV, Markdown and the scaling plot.
 
     benchmark.py --header             the column heads of the lines

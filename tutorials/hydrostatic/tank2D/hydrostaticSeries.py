@@ -170,16 +170,17 @@ def main():
           " (l0 RMS) | 0.5 l0 from wall (l0 RMS) | still-level drift (mm) | (l0) |" % a.t_from,
           "|---|---|---|---|---|---|---|---|"]
     with open(os.path.join(a.out, "hydrostaticSeries.csv"), "w") as csv:
-        csv.write("method,l0,p_rms_error_end,p_rms_error_mean,gauge_noise_1l0,gauge_noise_05l0,drift_m\n")
+        csv.write("method,l0,p_rms_error_end,p_rms_error_mean,gauge_noise_1l0,gauge_noise_05l0,drift_m,case\n")
         for r in sorted(rows, key=lambda r: (r["method"], -r["l0"])):
             n1, n05, dr = r.get("noise1", float("nan")), r.get("noise05", float("nan")), r.get("drift", float("nan"))
             if r["stopped"]:
                 md.append(f"| {r['method']} | {r['l0']:g} | {r['stopped']} | | | | | |")
-                csv.write(f"{r['method']},{r['l0']:g},nan,nan,nan,nan,nan\n")
+                csv.write(f"{r['method']},{r['l0']:g},nan,nan,nan,nan,nan,{os.path.basename(r['case'])}\n")
                 continue
             md.append(f"| {r['method']} | {r['l0']:g} | {100 * r['rms_end']:.2f} % | {100 * r['rms_mean']:.2f} % |"
                       f" {n1:.3f} | {n05:.3f} | {1000 * dr:+.2f} | {dr / r['l0']:+.3f} |")
-            csv.write(f"{r['method']},{r['l0']:g},{r['rms_end']:.5f},{r['rms_mean']:.5f},{n1:.4f},{n05:.4f},{dr:.6f}\n")
+            csv.write(f"{r['method']},{r['l0']:g},{r['rms_end']:.5f},{r['rms_mean']:.5f},{n1:.4f},{n05:.4f},{dr:.6f},"
+                      f"{os.path.basename(r['case'])}\n")
     with open(os.path.join(a.out, "hydrostaticSeries.md"), "w") as f:
         f.write("\n".join(md) + "\n")
     print("\n".join(md))
