@@ -214,6 +214,9 @@ int HypreBoomerAMGCG::solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eig
         HYPRE_BoomerAMGSetup(m.amg, pA, pb, px);
         HYPRE_ParCSRPCGCreate(MPI_COMM_SELF, &m.pcg);
         HYPRE_PCGSetTwoNorm(m.pcg, 1);
+        // Convergence is judged by LinearSolver from the true residual: hypre
+        // checks it too, not only the recursively updated one.
+        HYPRE_PCGSetRecomputeResidual(m.pcg, 1);
         HYPRE_PCGSetPrecond(m.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                             reinterpret_cast<HYPRE_PtrToSolverFcn>(keepHierarchy), m.amg);
         m.solvesSinceSetup = 0;

@@ -38,7 +38,9 @@ void MpsSolver::assemblePressureMatrix(double dt)
     }
     outer[0] = 0;
     for (std::size_t i = 0; i < n; ++i) outer[i + 1] += outer[i];
-    A_.resizeNonZeros(outer[n]);
+    // With 1/8 slack: an exact resize reallocated and copied the whole
+    // matrix at every step in which the pair count grew by one.
+    A_.data().resize(outer[n], 0.125);
     outer = A_.outerIndexPtr();
     int* inner = A_.innerIndexPtr();
     double* val = A_.valuePtr();
@@ -77,6 +79,7 @@ void MpsSolver::solvePressure()
     const std::size_t n = P.nUnknowns();
     {
         auto s = profile_.time(Stage::ppeSolve);
+#pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i) sol_[static_cast<Eigen::Index>(i)] = f_.surface[i] ? 0.0 : P.p[i];
         lastSolve_ = solver_->solve(A_, rhs_, sol_);
         totalIterations_ += lastSolve_.iterations;
@@ -99,6 +102,7 @@ void MpsSolver::solvePressure()
     // Water cannot hold tension: a negative pressure is a surface particle the
     // detector missed, and would pull particles together.
     const double floor = settings_.clampNegativePressure ? 0.0 : -std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) P.p[i] = std::max(sol_[static_cast<Eigen::Index>(i)], floor);
     setDummyPressure();
 }
