@@ -10,6 +10,7 @@ work=$(mktemp -d "${TMPDIR:-/tmp}/benchmarkQuickTest.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT
 cp -r "$project/tutorials/benchmark" "$work/"
 cd "$work/benchmark" || exit 1
+./Allclean  # the copy may carry cases of an earlier run in this tree
 ./Allrun -quick || { echo "FAILED: Allrun -quick exited $?"; exit 1; }
 
 failures=0
