@@ -8,7 +8,6 @@
 #include <mpi.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <sstream>
