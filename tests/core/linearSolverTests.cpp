@@ -119,24 +119,28 @@ TEST(BoomerAMG, ReusedHierarchySolvesEachChangedMatrixExactly)
     EXPECT_NE(amg->summary().find("3 hierarchy setups"), std::string::npos) << amg->summary();  // solves 1, 4, 7
 }
 
-TEST(BoomerAMG, BadKnobNamesTheKeyAndTheValidChoices)
+namespace {
+
+// The solver dictionary is refused with a message holding each of `words`.
+void expectRefused(const std::string& dict, const std::vector<std::string>& words)
 {
     try {
-        solver("solver PCG; preconditioner { preconditioner BoomerAMG; smoother chebyshev; }");
-        FAIL();
+        solver(dict);
+        ADD_FAILURE() << "accepted: " << dict;
     } catch (const FoamError& e) {
         const std::string m = e.what();
-        EXPECT_NE(m.find("smoother"), std::string::npos) << m;
-        EXPECT_NE(m.find("symmetricGaussSeidel"), std::string::npos) << m;
+        for (const auto& w : words) EXPECT_NE(m.find(w), std::string::npos) << w << " not in: " << m;
     }
-    try {
-        solver("solver PCG; preconditioner { preconditioner BoomerAMG; strongThreshold 1.5; }");
-        FAIL();
-    } catch (const FoamError& e) {
-        const std::string m = e.what();
-        EXPECT_NE(m.find("strongThreshold"), std::string::npos) << m;
-        EXPECT_NE(m.find("[0, 1)"), std::string::npos) << m;
-    }
+}
+
+} // namespace
+
+TEST(BoomerAMG, BadKnobNamesTheKeyAndTheValidChoices)
+{
+    expectRefused("solver PCG; preconditioner { preconditioner BoomerAMG; smoother chebyshev; }",
+                  {"smoother", "symmetricGaussSeidel"});
+    expectRefused("solver PCG; preconditioner { preconditioner BoomerAMG; strongThreshold 1.5; }",
+                  {"strongThreshold", "[0, 1)"});
 }
 
 TEST(LinearSolver, TooFewIterationsIsReportedNotHidden)
