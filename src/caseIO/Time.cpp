@@ -75,6 +75,9 @@ void Time::read()
     adjustTimeStep_ = d.getOrDefault<bool>("adjustTimeStep", false);
     maxCo_ = d.getCheckedOrDefault<double>("maxCo", 0.2, [](const double& v) { return v > 0 && v <= 1; },
                                            "maxCo must be in (0, 1] (0.2 is typical for MPS)");
+    maxAccelerationCo_ = d.getCheckedOrDefault<double>(
+        "maxAccelerationCo", 0.25, [](const double& v) { return v >= 0 && v <= 1; },
+        "maxAccelerationCo must be in [0, 1] (0 switches the acceleration limit off; 0.25 is the default)");
     maxDeltaT_ = d.getCheckedOrDefault<double>("maxDeltaT", 1e300, positive, "maxDeltaT must be > 0");
     runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
 }

@@ -53,6 +53,10 @@ public:
 
     bool adjustTimeStep() const { return adjustTimeStep_; }
     double maxCo() const { return maxCo_; }
+    // Δt sqrt(a / l0) at most this (a the largest pressure acceleration of
+    // the last step): the correction then moves a particle at most its
+    // square × l0 in a step (0: off).
+    double maxAccelerationCo() const { return maxAccelerationCo_; }
     double maxDeltaT() const { return maxDeltaT_; }
     WriteFormat writeFormat() const { return format_; }
     int writePrecision() const { return writePrecision_; }
@@ -101,7 +105,7 @@ private:
     WriteFormat format_ = WriteFormat::ascii;
     int writePrecision_ = 6, timePrecision_ = 6;
     bool adjustTimeStep_ = false;
-    double maxCo_ = 0.2, maxDeltaT_ = 1e300;
+    double maxCo_ = 0.2, maxAccelerationCo_ = 0.25, maxDeltaT_ = 1e300;
     bool runTimeModifiable_ = true;
     bool writeTime_ = false;
     bool stopRequested_ = false;

@@ -35,6 +35,9 @@ MpsSolver::MpsSolver(Time& time) : time_(time)
     computeNumberDensity();
     detectFreeSurface();
     setDummyPressure();
+    // A restart in the middle of an impact keeps its acceleration limit.
+    gradient_->gradient(f_, f_.particles.p, gx_, gy_);
+    maxPressureAcceleration_ = largestPressureAcceleration();
 }
 
 void MpsSolver::readProperties()
@@ -140,6 +143,11 @@ void MpsSolver::setDeltaT()
         // An infinite speed would give a zero step (time standing still); the
         // step then stops on the non-finite value instead.
         if (umax > 0 && std::isfinite(umax)) dt = std::min(dt, time_.maxCo() * params_.l0 / umax);
+        // At an impact the pressure acceleration, not the speed, limits the
+        // step: a Courant step let the correction alone move particles
+        // several l0 (a roof slam at 1e5 m/s^2), jetting and ejecting them.
+        const double ca = time_.maxAccelerationCo(), a = maxPressureAcceleration_;
+        if (ca > 0 && a > 0 && std::isfinite(a)) dt = std::min(dt, ca * std::sqrt(params_.l0 / a));
         // Growth is limited as in OpenFOAM so one calm step cannot jump Δt.
         dt = std::min(dt, 1.2 * time_.deltaT());
         time_.setDeltaT(dt);

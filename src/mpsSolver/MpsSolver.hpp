@@ -102,6 +102,7 @@ private:
     void solvePressure();
     void setDummyPressure();
     void correct(double dt);
+    double largestPressureAcceleration() const;  // max |∇p|/ρ over fluid, from gx_, gy_
     void checkSafetyLimits();
     void writeState(const Particles& P, const std::vector<char>& surface, double t, long index, double dt);
     // Writes the state before the failed step, except when that is the start
@@ -130,6 +131,7 @@ private:
     std::vector<double> x0_, y0_;        // rest positions of wall and dummy particles
     std::vector<int> dummyWall_;         // nearest wall particle of each dummy
     std::vector<double> lapU_, lapV_, gx_, gy_, du_, dv_, b_;
+    double maxPressureAcceleration_ = 0;  // |∇p|/ρ of the last correction, for maxAccelerationCo
     DetachedGroups detachedGroups_;
     SparseMatrix A_;
     Eigen::VectorXd rhs_, sol_;

@@ -23,6 +23,15 @@ void MpsSolver::correct(double dt)
         P.x[i] += dt * du;
         P.y[i] += dt * dv;
     }
+    maxPressureAcceleration_ = largestPressureAcceleration();
+}
+
+double MpsSolver::largestPressureAcceleration() const
+{
+    double g2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : g2)
+    for (std::size_t i = 0; i < f_.particles.nFluid; ++i) g2 = std::max(g2, gx_[i] * gx_[i] + gy_[i] * gy_[i]);
+    return std::sqrt(g2) / phys_.rho;
 }
 
 void MpsSolver::checkSafetyLimits()

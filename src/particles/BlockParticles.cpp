@@ -136,7 +136,7 @@ Block readBlock(const Entry& e, const TankSpec& t, const Dictionary& tank)
 {
     if (!e.isDict()) throw FoamError("Fluid block '" + e.path() + "' must be a dictionary { min (..); max (..); }\n  at " + e.where());
     const Dictionary& b = e.dict();
-    Block k{b.get<Vector>("min"), b.get<Vector>("max")};
+    Block k{b.get<Vector>("min"), b.get<Vector>("max"), {}};
     auto side = [&](double lo, double hi, const char* axis) {
         if (!(hi > lo))
             throw FoamError("Fluid block '" + e.path() + "' has " + (hi == lo ? "zero size" : "min above max") + " in " +
@@ -216,7 +216,7 @@ BlockParticles generateBlockParticles(const Dictionary& dict, double rho, double
     out.l0 = l0;
     Lattice lat{l0, t.min};
 
-    struct P { double x, y, p; int type; };
+    struct P { double x, y, p; int type; double u = 0, v = 0; };
     std::vector<P> fluidP, wallP, dummyP;
 
     // Fluid: lattice points strictly inside the tank that lie in a block.
@@ -224,6 +224,9 @@ BlockParticles generateBlockParticles(const Dictionary& dict, double rho, double
     for (const auto& e : fluidBlocks(dict).entries()) {
         const Block blk = readBlock(*e, t, tank);
         std::string init = e->dict().getWordOf("initialPressure", {"hydrostatic", "zero"}, "hydrostatic");
+        // A block thrown or carried: its initial velocity (the roof slam, a tank already moving).
+        const Vector U = e->dict().getCheckedOrDefault<Vector>(
+            "U", Vector{0, 0, 0}, [](const Vector& v) { return std::isfinite(mag(v)); }, "U must be a finite vector (m/s)");
         double top = -1e300;
         // Highest particle of each lattice column: the local surface of a wavy block.
         std::vector<double> columnTop(static_cast<std::size_t>(nx + 1), -1e300);
@@ -237,7 +240,7 @@ BlockParticles generateBlockParticles(const Dictionary& dict, double rho, double
                 auto& tk = taken[static_cast<std::size_t>(j * (nx + 1) + i)];
                 if (tk) continue;  // overlapping blocks: first one wins
                 tk = 1;
-                fluidP.push_back({x, y, 0.0, fluid});
+                fluidP.push_back({x, y, 0.0, fluid, U.x, U.y});
                 top = std::max(top, y);
                 columnTop[static_cast<std::size_t>(i)] = std::max(columnTop[static_cast<std::size_t>(i)], y);
             }
@@ -271,8 +274,8 @@ BlockParticles generateBlockParticles(const Dictionary& dict, double rho, double
         for (const P& q : *set) {
             parts.x.push_back(q.x);
             parts.y.push_back(q.y);
-            parts.u.push_back(0);
-            parts.v.push_back(0);
+            parts.u.push_back(q.u);
+            parts.v.push_back(q.v);
             parts.p.push_back(q.p);
             parts.type.push_back(q.type);
         }

@@ -18,7 +18,7 @@ public:
 
     static std::unique_ptr<PressureGradientModel> New(const Dictionary& schemes, const MpsParameters& params)
     {
-        return selectModel<PressureGradientModel>(schemes, "pressureGradientModel", "conservative", params);
+        return selectModel<PressureGradientModel>(schemes, "pressureGradientModel", "corrected", params);
     }
 
     // ∇p for the fluid rows, from the pressure array p (all particles).

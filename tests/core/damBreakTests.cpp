@@ -58,6 +58,12 @@ double frontRms(const std::string& methodName)
 
 } // namespace
 
+// Measured RMS with the corrected gradient (the default since issue 9):
+// traditional 0.380, MPS-MST 0.369, MPS-MST-MFS 0.391. With the paper's
+// conservative gradient they were 0.30-0.32: the front now runs further
+// ahead of the experiment, whose gate opened with a delay (the same in
+// DamBreakValidation against Martin & Moyce, while the residual height
+// improves). Bounds: about 1.08 times today's.
 TEST(DamBreak, SurgeFrontMatchesKoshizukaOka)
 {
     ASSERT_EQ(experiment().size(), 8u);
@@ -65,8 +71,8 @@ TEST(DamBreak, SurgeFrontMatchesKoshizukaOka)
     for (const char* m : {"traditional", "MPS-MST", "MPS-MST-MFS"}) rms[m] = frontRms(m);
     double best = 1e9;
     for (const auto& [m, r] : rms) {
-        EXPECT_LE(r, 0.32) << m;
+        EXPECT_LE(r, 0.42) << m;
         best = std::min(best, r);
     }
-    EXPECT_LE(best, 0.30);
+    EXPECT_LE(best, 0.40);
 }

@@ -129,7 +129,9 @@ TEST(VtkWrite, SurfaceVectorOnlyWithThatModel)
 TEST(VtkWrite, SafetyLimitStopWritesTheLastGoodStateToo)
 {
     Case c("safety", 0.05);
-    c.set("MPS.maxSpeed=0.05", "system/mpsSolution");
+    // Below the settling of the start lattice (about 0.035 m/s in the first
+    // 0.05 s), so the limit stops the run within it.
+    c.set("MPS.maxSpeed=0.01", "system/mpsSolution");
     c.generate();
     EXPECT_EQ(runSolver(c), 1);
     const std::string log = readText(c / "log.mpsSloshingFoam");

@@ -11,3 +11,11 @@ set_tests_properties(scripts_python PROPERTIES LABELS scripts TIMEOUT 120)
 # tutorials/benchmark/Allrun -quick: every case runs and is tabulated (no speed assertion).
 add_test(NAME scripts_benchmarkQuick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmarkQuickTest.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts_benchmarkQuick PROPERTIES LABELS scripts TIMEOUT 300)
+
+# The hard-case suite's short version, one test a scene (tutorials/stability,
+# docs/stability.md); roofSlam is sloshing_roofImpactTests.
+foreach(scene violentSway highFill lowFill largeRoll damBreakWallImpact fallingBlock suddenStop longRun coarse)
+  add_test(NAME stability_${scene}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stabilityQuickTest.sh ${CMAKE_SOURCE_DIR} ${scene})
+  set_tests_properties(stability_${scene} PROPERTIES LABELS "scripts;stability" TIMEOUT 600)
+endforeach()

@@ -100,6 +100,7 @@ struct CaseSpec {
     double writeInterval = 1000;
     std::string freeSurface = "surfaceVector";
     std::string source = "mixed";
+    std::string gradient = "conservative";  // empty: the solver's default
     std::string functions;   // body of controlDict's functions { }
     std::string motion;      // constant/motionProperties body; empty: none
 };
@@ -134,7 +135,8 @@ inline void writeDictionaries(const std::string& dir, const CaseSpec& s)
     writeFile(dir + "/system/controlDict", controlDictText(s));
     writeFile(dir + "/system/mpsBlockParticlesDict", blockDictText(s));
     writeFile(dir + "/system/mpsSchemes", "ppeSourceModel " + s.source + ";\nfreeSurfaceModel " + s.freeSurface +
-                                              ";\npressureGradientModel conservative;\n");
+                                              ";\n" +
+                                              (s.gradient.empty() ? "" : "pressureGradientModel " + s.gradient + ";\n"));
     writeFile(dir + "/system/mpsSolution",
               "solvers { p { solver PCG; preconditioner diagonal; tolerance 1e-8; relTol 0; maxIter 2000; } }\n");
     writeFile(dir + "/constant/transportProperties", "rho [1 -3 0 0 0 0 0] 1000;\nnu [0 2 -1 0 0 0 0] 0;\n");

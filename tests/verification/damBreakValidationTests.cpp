@@ -163,17 +163,18 @@ std::vector<Sensor> runLobovsky()
 
 } // namespace
 
-// Measured (baseline, l0 = a/20, 0.25 s): front RMS error 0.297 in Z over the 15
-// points (the front runs ahead of the experiment, as at a/40: 0.306), residual
-// height RMS error 0.039 in H over 13 points (0.026 at a/40). Bounds: 0.4 and
-// 0.06, about 1.3 and 1.5 times today's; a front that stalls or races, or a
-// column that does not fall, fails.
+// Measured (l0 = a/20, 0.25 s): front RMS error 0.375 in Z over the 15 points
+// with the corrected gradient (the default since issue 9; the paper's
+// conservative gradient: 0.297), the front running ahead of the experiment;
+// residual height RMS error 0.023 in H over 13 points (conservative: 0.039).
+// Bounds: 0.45 and 0.06; a front that stalls or races, or a column that does
+// not fall, fails.
 TEST(DamBreakValidation, MartinMoyceFrontAndResidualHeight)
 {
     const MartinMoyce m = runMartinMoyce();
     EXPECT_GE(m.frontPoints, 10);
     EXPECT_GE(m.heightPoints, 10);
-    EXPECT_LT(m.frontRms, 0.4);
+    EXPECT_LT(m.frontRms, 0.45);
     EXPECT_LT(m.heightRms, 0.06);
 }
 
