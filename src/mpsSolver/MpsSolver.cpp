@@ -146,7 +146,7 @@ void MpsSolver::setDeltaT()
         // At an impact the pressure acceleration, not the speed, limits the
         // step: a Courant step let the correction alone move particles
         // several l0 (a roof slam at 1e5 m/s^2), jetting and ejecting them.
-        const double ca = time_.maxAccelerationCo(), a = maxPressureAcceleration_;
+        const double ca = source_->divergenceDriven() ? time_.maxAccelerationCo() : 0.0, a = maxPressureAcceleration_;
         if (ca > 0 && a > 0 && std::isfinite(a)) dt = std::min(dt, ca * std::sqrt(params_.l0 / a));
         // Growth is limited as in OpenFOAM so one calm step cannot jump Δt.
         dt = std::min(dt, 1.2 * time_.deltaT());
@@ -179,6 +179,14 @@ void MpsSolver::printSetup(std::ostream& os) const
        << "freeSurfaceModel       " << freeSurface_->describe() << '\n'
        << "pressureGradientModel  " << gradient_->describe() << '\n'
        << "p solver               " << solver_->describe() << '\n';
+    os << "time step              ";
+    if (!time_.adjustTimeStep()) os << "fixed deltaT " << time_.deltaT() << " s\n";
+    else {
+        os << "maxCo " << time_.maxCo() << ", maxAccelerationCo " << time_.maxAccelerationCo();
+        if (time_.maxAccelerationCo() > 0 && !source_->divergenceDriven())
+            os << " (not applied: this source's pressure scales as 1/deltaT^2)";
+        os << ", maxDeltaT " << time_.maxDeltaT() << " s\n";
+    }
     os << "Active effects:\n    gravity (" << phys_.g.x << ' ' << phys_.g.y << ") m/s^2\n    pressure (PPE)\n";
     if (viscosityActive()) os << "    viscosity, nu = " << phys_.nu << " m^2/s\n";
     if (motionActive()) os << "    tank motion, " << motion_->describe() << '\n';

@@ -25,6 +25,7 @@ public:
     {
         return "numberDensity (eq. 9), relaxation " + std::to_string(relaxation_);
     }
+    bool divergenceDriven() const override { return false; }
 
 private:
     double n0_, relaxation_;

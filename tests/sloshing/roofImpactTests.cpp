@@ -2,9 +2,10 @@
 // tank (0.2 x 0.1 m, l0 = 4 mm, water 0.06 m deep across the whole width,
 // given v0 upwards, zero pressure in flight). The slab cannot escape
 // sideways, so all of it must stop at the roof within a few steps, then fall
-// back. With the solver's defaults (corrected gradient, maxAccelerationCo
-// 0.25) every method of Table 1 must reach endTime at every impact speed
-// 0.5 ... 4 m/s with the fluid speed and pressure bounded:
+// back. With the solver's defaults (corrected gradient; maxAccelerationCo
+// 0.25, applied to the mixed source) every method of Table 1 must reach
+// endTime at every impact speed 0.5 ... 4 m/s with the fluid speed and
+// pressure bounded:
 //   speed    <= 2 sqrt(2 g H + v0^2)     (twice the fastest gravity and the
 //                                          throw could give the water)
 //   pressure <= 2 rho c v0, c = 1/sqrt(rho kappa)   (twice the water-hammer
@@ -13,15 +14,10 @@
 // Before the fix (conservative gradient, Courant step only) the slab threw
 // particles off at 14-260 m/s and the run stopped at every speed from 1 m/s
 // (docs/stability.md: the root cause, and the table of this scene).
-// Measured, m/s at v0 = 0.5/1/1.5/2/3/4 (tutorials/stability/roofSlam):
-//   MPS-MST-MFS 0.83 1.25 2.60 3.56 5.08 6.70   (this test; bounds 2.97 3.44
-//   MPS-MST     0.74 1.13 2.10 3.21 4.73 5.46    4.10 4.88 6.62 8.48)
-//   traditional 0.50 1.00 2.73 4.29 3.77 4.25
-// The traditional method is held to 1.25x the bound: its number-density
-// source turns the roof's compression into a displacement per step, a
-// velocity that grows as the step shrinks, and the largest speed is
-// sensitive to the step history (the suite's roofSlam scene, started from
-// deltaT 1e-4 instead of 5e-4, reads 5.60 m/s at v0 = 2, 15 % over).
+// Measured here, m/s at v0 = 0.5/1/1.5/2/3/4 (bounds 2.97 3.44 4.10 4.88 6.62 8.48):
+//   MPS-MST-MFS 0.83 1.25 2.60 3.56 5.08 6.70
+//   MPS-MST     0.74 1.13 2.10 3.21 4.73 5.46
+//   traditional 0.50 1.00 1.86 2.27 3.00 4.00
 
 #include "SloshingTestCase.hpp"
 
@@ -35,13 +31,12 @@ struct Method {
     const char* name;
     const char* source;
     const char* surface;
-    double boundFactor;
 };
 
 const Method methods[] = {
-    {"MPS-MST-MFS", "mixed", "surfaceVector", 1.0},
-    {"MPS-MST", "mixed", "numberDensity", 1.0},
-    {"traditional", "numberDensity", "numberDensity", 1.25},
+    {"MPS-MST-MFS", "mixed", "surfaceVector"},
+    {"MPS-MST", "mixed", "numberDensity"},
+    {"traditional", "numberDensity", "numberDensity"},
 };
 
 void writeSlabCase(const CaseDir& dir, const Method& m, double v0)
@@ -99,7 +94,7 @@ TEST(RoofImpact, SlabThrownAtTheRoofReachesEndTimeWithBoundedSpeedAndPressure)
                 uMax = std::max(uMax, r.at(1));
                 pMax = std::max(pMax, r.at(2));
             }
-            const double uBound = m.boundFactor * 2 * std::sqrt(2 * g * H + v0 * v0), pBound = 2 * rho * c * v0;
+            const double uBound = 2 * std::sqrt(2 * g * H + v0 * v0), pBound = 2 * rho * c * v0;
             std::printf("%-12s v0 %.1f m/s: max speed %.2f m/s (bound %.2f), max p %.0f kPa (bound %.0f)\n", m.name,
                         v0, uMax, uBound, pMax / 1000, pBound / 1000);
             EXPECT_LE(uMax, uBound) << m.name << " v0 " << v0;
