@@ -50,16 +50,16 @@ public:
             pMax = std::max(pMax, P.p[i]);
             kinetic += 0.5 * s2;
             potential -= g.x * P.x[i] + g.y * P.y[i];
-            if (f.surface.size() > i && !f.surface[i] && f.n.size() > i) {
+            if (!f.surface[i]) {
                 nMin = std::min(nMin, f.n[i] / n0);
                 nMax = std::max(nMax, f.n[i] / n0);
             }
         }
         if (!std::isfinite(nMin)) nMin = 0;  // no interior particle
         const SolverPerformance& s = solver_.lastSolve();
+        const bool converged = s.converged || solver_.steps() == 0;  // the start time has had no solve
         os_ << time_.timeName() << ' ' << std::sqrt(u2) << ' ' << pMax << ' ' << nMin << ' ' << nMax << ' '
-            << mass * kinetic << ' ' << mass * potential << ' ' << s.iterations << ' ' << (s.converged || solver_.steps() == 0 ? 1 : 0)
-            << '\n';
+            << mass * kinetic << ' ' << mass * potential << ' ' << s.iterations << ' ' << converged << '\n';
         os_.flush();
     }
 
