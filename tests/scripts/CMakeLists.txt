@@ -19,3 +19,9 @@ foreach(scene violentSway highFill lowFill largeRoll damBreakWallImpact fallingB
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stabilityQuickTest.sh ${CMAKE_SOURCE_DIR} ${scene})
   set_tests_properties(stability_${scene} PROPERTIES LABELS "scripts;stability" TIMEOUT 600)
 endforeach()
+
+# A suite case stopped by SIGTERM and carried on with Allrun -continue: it
+# reaches its end, the table adds up both parts, the particles equal a run in one go.
+add_test(NAME stability_continue
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stabilityContinueTest.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(stability_continue PROPERTIES LABELS "scripts;stability" TIMEOUT 300)

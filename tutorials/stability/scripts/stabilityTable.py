@@ -4,7 +4,8 @@
     stabilityTable.py [--out results] [--plots] CASE ...
 
 A CASE is a folder with scene.info (written by scripts/scene), the solver's
-log and postProcessing/stats/0/particleStatistics.dat. One row per case:
+log (a run continued by a restart appends to it: runApplication -append)
+and postProcessing/stats/0/particleStatistics.dat. One row per case:
 whether it reached its end time (or where and why it stopped), steps, wall
 time, the largest fluid speed against the bound, the largest particle and probe
 pressure / (rho g H), particles lost, the n*/n0 range of interior particles
@@ -67,6 +68,9 @@ def solver_log(case):
 
 def outcome(log):
     """(reached end, stop time or None, reason)."""
+    m = re.search(r"^Signal \d+ \((\w+)\) received: wrote time ([0-9.eE+-]+)", log, re.M)
+    if m:  # stopped by hand or by the session's end: -continue carries it on
+        return False, float(m.group(2)), "interrupted by %s (Allrun -continue carries it on)" % m.group(1)
     fatal = log.find("FOAM FATAL")
     if fatal < 0:
         return (bool(re.search(r"^End\s*$", log, re.M)), None, "" if "End" in log else "did not finish")
@@ -75,10 +79,19 @@ def outcome(log):
     return False, float(m.group(1)) if m else None, why
 
 
+def part_steps(log):
+    m = re.search(r"^Steps (\d+)", log, re.M)
+    return int(m.group(1)) if m else len(re.findall(r"^Time = ", log, re.M))
+
+
 def case_row(case):
     info = read_info(case)
     log = solver_log(case)
-    reached, t_stop, why = outcome(log)
+    # A run split into parts (a restart with runApplication -append) has one
+    # banner a part: steps and wall time add up, the last part says how it ended.
+    parts = re.split(r"^.*mpsFoam: Moving Particle.*$", log, flags=re.M)
+    parts = parts[1:] if len(parts) > 1 else parts
+    reached, t_stop, why = outcome(parts[-1])
     stats = read_rows(os.path.join(case, "postProcessing", "stats", "0", "particleStatistics.dat"))
     probes = read_rows(os.path.join(case, "postProcessing", "probes", "0", "p"))
     rho = density(case)
@@ -86,11 +99,13 @@ def case_row(case):
     v0 = float(info.get("initialSpeed", "0") or 0)
     g_eff = G + float(info.get("tankAcceleration", "0"))
     bound = 2 * math.sqrt(2 * g_eff * H + v0 * v0) + float(info.get("tankSpeed", "0"))
-    m = re.search(r"^Steps (\d+)", log, re.M)
-    steps = int(m.group(1)) if m else len(re.findall(r"^Time = ", log, re.M))
-    m = re.search(r"^WallTime = ([0-9.eE+-]+)", log, re.M)
-    wall = float(m.group(1)) if m else float(open(os.path.join(case, "wallTime")).read()) \
-        if os.path.exists(os.path.join(case, "wallTime")) else float("nan")
+    steps = sum(part_steps(p) for p in parts)
+    walls = [re.search(r"^WallTime = ([0-9.eE+-]+)", p, re.M) for p in parts]
+    if all(walls):
+        wall = sum(float(m.group(1)) for m in walls)
+    else:
+        path = os.path.join(case, "wallTime")
+        wall = float(open(path).read()) if len(parts) == 1 and os.path.exists(path) else float("nan")
     col = lambda k: [r[k] for r in stats if len(r) > 8]
     max_u = max(col(1), default=float("nan"))
     max_p = max(col(2), default=float("nan"))
