@@ -10,7 +10,7 @@ install(TARGETS mpsFramework LIBRARY DESTINATION lib)
 # A shared library keeps every self-registering model in the link.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS
   particles/*.cpp mpsOperators/*.cpp ppeSource/*.cpp freeSurface/*.cpp
-  pressureGradient/*.cpp linearSolvers/*.cpp motion/*.cpp functionObjects/*.cpp
+  pressureGradient/*.cpp particleShifting/*.cpp linearSolvers/*.cpp motion/*.cpp functionObjects/*.cpp
   output/*.cpp mpsSolver/*.cpp)
 if(CORE_SOURCES)
   add_library(mpsCore SHARED ${CORE_SOURCES})

@@ -107,6 +107,7 @@ void MpsSolver::readSchemes()
     source_ = PpeSourceModel::New(schemes, params_);
     freeSurface_ = FreeSurfaceModel::New(schemes, params_);
     gradient_ = PressureGradientModel::New(schemes, params_);
+    shifting_ = ParticleShiftingModel::New(schemes, params_);
 }
 
 void MpsSolver::readSolution()
@@ -178,6 +179,7 @@ void MpsSolver::printSetup(std::ostream& os) const
        << "ppeSourceModel         " << source_->describe() << '\n'
        << "freeSurfaceModel       " << freeSurface_->describe() << '\n'
        << "pressureGradientModel  " << gradient_->describe() << '\n'
+       << "particleShiftingModel  " << shifting_->describe() << '\n'
        << "p solver               " << solver_->describe() << '\n';
     os << "time step              ";
     if (!time_.adjustTimeStep()) os << "fixed deltaT " << time_.deltaT() << " s\n";
@@ -228,6 +230,7 @@ void MpsSolver::step()
     assemblePressureMatrix(dt);
     solvePressure();
     correct(dt);
+    if (shifting_->active()) shiftParticles(dt);
     checkSafetyLimits();
     // Kept across steps while complete, for the function objects and the next step.
     rebuildIfMovedTooFar();

@@ -15,6 +15,7 @@
 #include "motion/MotionModel.hpp"
 #include "mpsOperators/LaplacianScheme.hpp"
 #include "ppeSource/PpeSourceModel.hpp"
+#include "particleShifting/ParticleShiftingModel.hpp"
 #include "pressureGradient/PressureGradientModel.hpp"
 
 #include <functional>
@@ -102,6 +103,7 @@ private:
     void solvePressure();
     void setDummyPressure();
     void correct(double dt);
+    void shiftParticles(double dt);
     double largestPressureAcceleration() const;  // max |∇p|/ρ over fluid, from gx_, gy_
     void checkSafetyLimits();
     void writeState(const Particles& P, const std::vector<char>& surface, double t, long index, double dt);
@@ -124,6 +126,7 @@ private:
     std::unique_ptr<PpeSourceModel> source_;
     std::unique_ptr<FreeSurfaceModel> freeSurface_;
     std::unique_ptr<PressureGradientModel> gradient_;
+    std::unique_ptr<ParticleShiftingModel> shifting_;
     std::unique_ptr<LinearSolver> solver_;
     std::unique_ptr<MotionModel> motion_;
 

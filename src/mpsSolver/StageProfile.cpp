@@ -13,6 +13,7 @@ const char* StageProfile::name(Stage s)
     case Stage::viscosity: return "viscosity";
     case Stage::explicitStep: return "explicit step";
     case Stage::collision: return "collision";
+    case Stage::shifting: return "shifting";
     case Stage::numberDensity: return "number density";
     case Stage::freeSurface: return "free surface";
     case Stage::ppeAssembly: return "PPE assembly";

@@ -10,7 +10,7 @@
 namespace mps {
 
 enum class Stage { neighbourSearch, motion, viscosity, explicitStep, collision, numberDensity, freeSurface,
-                   ppeAssembly, ppeSolve, correction, output, count };
+                   ppeAssembly, ppeSolve, correction, shifting, output, count };
 
 class StageProfile {
 public:

@@ -10,6 +10,7 @@
 
 #include "TestCase.hpp"
 #include "mpsOperators/LaplacianScheme.hpp"
+#include "particleShifting/ParticleShiftingModel.hpp"
 #include "ppeSource/PpeSourceModel.hpp"
 #include "pressureGradient/PressureGradientModel.hpp"
 
@@ -174,4 +175,84 @@ TEST(SourceModels, DivergenceTermsBoundedOnADisorderedCloud)
 {
     for (const char* m : {"mixed", "higherOrder", "errorCompensating"})
         for (double div : {0.0, 3.0}) EXPECT_LT(sourceError(m, 0.1, div), 0.1) << m << " div " << div;
+}
+
+// Particle shifting (Lind et al. 2012): on the lattice nothing moves; a
+// particle pressed towards a neighbour is moved back from it, at a rate set
+// by how far it travels in the step, never more than maxShift; free-surface
+// particles and particles at rest stay.
+namespace {
+
+std::unique_ptr<ParticleShiftingModel> shiftingModel(const std::string& text, const MpsParameters& params)
+{
+    return ParticleShiftingModel::New(Dictionary::readString(text, "system/mpsSchemes"), params);
+}
+
+} // namespace
+
+TEST(ShiftingModels, NoneIsInactiveAndFickianLeavesTheLatticeAlone)
+{
+    Cloud c = cloud(0.0);
+    EXPECT_FALSE(shiftingModel("particleShiftingModel none;", c.params)->active());
+    EXPECT_FALSE(shiftingModel("", c.params)->active());  // the default
+    Particles& P = c.f.particles;
+    std::fill(P.u.begin(), P.u.end(), 1.0);
+    auto m = shiftingModel("particleShiftingModel fickian;", c.params);
+    std::vector<double> sx(P.nFluid), sy(P.nFluid);
+    m->shift(c.f, 1e-3, sx, sy);
+    for (std::size_t i : c.interior) EXPECT_LT(std::hypot(sx[i], sy[i]), 1e-12 * l0) << i;
+}
+
+TEST(ShiftingModels, FickianMovesAPressedParticleBackFromItsNeighbour)
+{
+    Cloud c = cloud(0.0);
+    Particles& P = c.f.particles;
+    const std::size_t i = static_cast<std::size_t>(N / 2 * N + N / 2), right = i + 1;
+    P.x[i] += 0.3 * l0;  // 0.7 l0 from its right-hand neighbour
+    mpsTest::prepare(c.f, c.params);
+    const double u = 0.5, dt = 1e-3;  // it travels 0.05 l0 in the step
+    std::fill(P.u.begin(), P.u.end(), u);
+    std::vector<double> sx(P.nFluid), sy(P.nFluid);
+    shiftingModel("particleShiftingModel fickian;", c.params)->shift(c.f, dt, sx, sy);
+    EXPECT_LT(sx[i], 0);  // away from the right-hand neighbour
+    EXPECT_NEAR(sy[i], 0, 1e-12 * l0);
+    EXPECT_GT(sx[right], 0);
+    const double moved = -sx[i];
+    EXPECT_GT(moved, 0.01 * l0);
+    EXPECT_LT(moved, 0.2 * l0);
+    std::printf("pressed particle: shift %.4f l0 in a step of %.3f l0 travel\n", moved / l0, u * dt / l0);
+
+    // Twice the coefficient, twice the shift (D = A l0 |u| dt).
+    shiftingModel("particleShiftingModel fickian; fickianCoeffs { coefficient 4; }", c.params)->shift(c.f, dt, sx, sy);
+    EXPECT_NEAR(-sx[i], 2 * moved, 1e-9 * l0);
+    // The cap holds.
+    shiftingModel("particleShiftingModel fickian; fickianCoeffs { coefficient 10; maxShift 0.05; }", c.params)
+        ->shift(c.f, 10 * dt, sx, sy);
+    EXPECT_NEAR(std::hypot(sx[i], sy[i]), 0.05 * l0, 1e-12);
+    // At rest, or on the free surface, it stays.
+    std::fill(P.u.begin(), P.u.end(), 0.0);
+    shiftingModel("particleShiftingModel fickian;", c.params)->shift(c.f, dt, sx, sy);
+    EXPECT_EQ(sx[i], 0.0);
+    std::fill(P.u.begin(), P.u.end(), u);
+    c.f.surface[i] = 1;
+    shiftingModel("particleShiftingModel fickian;", c.params)->shift(c.f, dt, sx, sy);
+    EXPECT_EQ(sx[i], 0.0);
+}
+
+TEST(ShiftingModels, BadCoefficientsAreNamed)
+{
+    MpsParameters params = mpsTest::parameters(l0);
+    try {
+        shiftingModel("particleShiftingModel fickian; fickianCoeffs { coefficient -1; }", params);
+        FAIL() << "accepted a negative coefficient";
+    } catch (const FoamError& e) {
+        EXPECT_NE(std::string(e.what()).find("coefficient"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("system/mpsSchemes"), std::string::npos) << e.what();
+    }
+    try {
+        shiftingModel("particleShiftingModel lind;", params);
+        FAIL() << "accepted an unknown model";
+    } catch (const FoamError& e) {
+        EXPECT_NE(std::string(e.what()).find("fickian"), std::string::npos) << e.what();
+    }
 }
