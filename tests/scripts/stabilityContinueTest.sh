@@ -12,9 +12,10 @@ project="$1"
 work=$(mktemp -d "${TMPDIR:-/tmp}/stabilityContinueTest.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT
 export OMP_NUM_THREADS=1
-# PCG diagonal, not the suite's BoomerAMG: a reused multigrid hierarchy is
-# rebuilt at another step after a restart, so that restart agrees with the run
-# in one go to the solver's tolerance, not bit for bit (docs/stability.md).
+# PCG diagonal, as the tutorials, said here so a change of the suite's solver
+# does not silently end the test: with BoomerAMG a reused multigrid hierarchy
+# is rebuilt at another step after a restart, and the restart agrees with the
+# run in one go to the solver's tolerance, not bit for bit (docs/stability.md).
 solverChoice="-solution solvers.p.preconditioner=diagonal"
 fail() { echo "FAILED: $*"; exit 1; }
 
