@@ -16,6 +16,7 @@ struct MpsParameters {
     double l0 = 0;
     double reNumberDensity = 0, reGradient = 0, reLaplacian = 0;
     LatticeConstants numberDensity, gradient, laplacian;
+    double rhoG = 0;  // ρ |g|: the hydrostatic pressure gradient (Pa/m)
 };
 
 struct MpsFields {

@@ -55,6 +55,7 @@ void MpsSolver::readProperties()
 
     Dictionary pp = Dictionary::readFile(time_.path("constant/particleProperties"), "constant/particleProperties");
     params_.l0 = pp.getChecked<double>("l0", finitePositive, "particle spacing must be > 0 and finite");
+    params_.rhoG = phys_.rho * mag(phys_.g);
     domainMin_ = pp.get<Vector>("domainMin");
     domainMax_ = pp.get<Vector>("domainMax");
     if (!(domainMax_.x > domainMin_.x && domainMax_.y > domainMin_.y) || !std::isfinite(mag(domainMax_ - domainMin_)))

@@ -25,6 +25,15 @@
 // It did not remove that ejection from the round-off ensemble, and
 // near-surface particles feel their hydrostatic pressure as a push off the
 // surface, which makes the resting surface noisy: hence not the default.
+//
+// `dryWalls mirror` (not the default): a wall or dummy neighbour that carries
+// no pressure (dry, Dirichlet) carries p_i - ρ|g| mirrorDepth re for i, a
+// zero-gradient wall as ghost particles give it, so a particle pressed
+// against a dry roof is pushed off it by its own pressure instead of not at
+// all. Only i sees the mirrored value; below ρ|g| re (a resting contact
+// line, whose own hydrostatic pressure would push it down the wall) nothing
+// changes. Neutral on the free decay; it lowered the round-off ensemble's
+// mean speed but did not remove the jet tip's push (docs/stability.md).
 
 #include "PressureGradientModel.hpp"
 
@@ -42,7 +51,11 @@ public:
           minDet_(coeffs.getCheckedOrDefault<double>("minDeterminant", 0.3,
                                                      [](const double& v) { return v >= 0 && v < 1; },
                                                      "minDeterminant must be in [0, 1)")),
-          symmetric_(coeffs.getWordOf("surfacePairs", {"corrected", "conservative"}, "corrected") == "conservative")
+          symmetric_(coeffs.getWordOf("surfacePairs", {"corrected", "conservative"}, "corrected") == "conservative"),
+          mirror_(coeffs.getWordOf("dryWalls", {"zero", "mirror"}, "zero") == "mirror"),
+          mirrorAbove_(params.rhoG * params.reGradient *
+                       coeffs.getCheckedOrDefault<double>("mirrorDepth", 1.0, [](const double& v) { return v >= 0; },
+                                                          "mirrorDepth (gradient radii of hydrostatic head) must be >= 0"))
     {
     }
     void gradient(const MpsFields& f, const std::vector<double>& p, std::vector<double>& gx,
@@ -50,6 +63,7 @@ public:
     {
         const Particles& P = f.particles;
         const double floor = clamp_ ? 0.0 : -1e300, lattice = n0_ / dimension;
+        const std::size_t nf = P.nFluid;
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < P.nFluid; ++i) {
             double pref = std::max(p[i], floor);
@@ -60,11 +74,16 @@ public:
                 mxx += w * q.dx * q.dx;
                 mxy += w * q.dx * q.dy;
                 myy += w * q.dy * q.dy;
-                if (minimum_) pref = std::min(pref, std::max(p[q.j], floor));
+                if (minimum_ && !(mirror_ && q.j >= nf && p[q.j] <= 0)) pref = std::min(pref, std::max(p[q.j], floor));
             }, f.gradientLimit);
+            const double pm = std::max(std::max(p[i], floor) - mirrorAbove_, 0.0);
             double sx, sy, tx = 0, ty = 0;
             if (symmetric_)
                 splitSums(f, p, i, pref, floor, sx, sy, tx, ty);
+            else if (mirror_)
+                pairSum(f, i, re_, [&](std::size_t j) {
+                    return j >= nf && p[j] <= 0 ? std::max(pm - pref, 0.0) : std::max(p[j], floor) - pref;
+                }, sx, sy);
             else
                 pairSum(f, i, re_, [&](std::size_t j) { return std::max(p[j], floor) - pref; }, sx, sy);
             const double det = mxx * myy - mxy * mxy;
@@ -109,14 +128,16 @@ public:
     {
         return std::string("corrected (Khayyer & Gotoh 2011 GC), reference ") + (minimum_ ? "minimum" : "own") +
                (clamp_ ? ", negative pressure clamped" : "") +
-               (symmetric_ ? ", surface pairs conservative" : ", surface pairs corrected");
+               (symmetric_ ? ", surface pairs conservative" : ", surface pairs corrected") +
+               (mirror_ ? ", dry walls mirror p_i" : ", dry walls p = 0");
     }
 
 private:
     double n0_, re_;
     bool minimum_, clamp_;
     double minDet_;
-    bool symmetric_;
+    bool symmetric_, mirror_;
+    double mirrorAbove_;
 };
 
 MPS_ADD_TO_RUN_TIME_SELECTION_TABLE(PressureGradientModel, CorrectedGradient, corrected)

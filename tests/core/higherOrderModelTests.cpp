@@ -154,6 +154,58 @@ TEST(GradientModels, SurfacePairsConservativeConservesMomentumAtAPressedSurfaceP
     EXPECT_LT(own, 0.0);  // pushed up, off the particles below it
 }
 
+// A particle pressed against a dry roof: a fluid lattice under a row of wall
+// particles that are dry (Dirichlet, p = 0); the top fluid row is free
+// surface except one pressed particle with the pressure that stops it. By
+// default (`dryWalls zero`) its own pressure does not push it off the roof:
+// p̂ = 0 and the walls carry nothing. With `dryWalls mirror` each dry wall
+// neighbour carries the pressed particle's pressure back at it, as a wall
+// does (∂p/∂n = 0), and pushes it down; its surface neighbours feel nothing
+// new, and below ρ|g| re (a resting contact line) nothing changes at all.
+TEST(GradientModels, DryWallsMirrorPushesAPressedParticleOffTheWall)
+{
+    MpsFields f;
+    MpsParameters params = mpsTest::parameters(l0);
+    params.rhoG = 1000 * 9.81;
+    Particles& P = f.particles;
+    const int rows = 6;
+    for (int j = 0; j <= rows; ++j)  // fluid rows 0..rows-1, then the wall row
+        for (int i = 0; i < N; ++i) {
+            P.x.push_back(i * l0);
+            P.y.push_back(j * l0);
+            P.type.push_back(j == rows ? wall : fluid);
+        }
+    const std::size_t n = P.x.size();
+    P.u.assign(n, 0);
+    P.v.assign(n, 0);
+    P.p.assign(n, 0);
+    P.countTypes();
+    mpsTest::prepare(f, params);
+    f.gradientLimit = n;
+    const std::size_t pressed = static_cast<std::size_t>((rows - 1) * N + N / 2);
+    for (std::size_t i = 0; i < n; ++i) f.surface[i] = P.y[i] >= (rows - 1) * l0 - 1e-12;
+    f.surface[pressed] = 0;
+    auto gradient = [&](const std::string& model, double pressure, std::vector<double>& gy) {
+        P.p[pressed] = pressure;
+        std::vector<double> gx(n);
+        gy.assign(n, 0);
+        gradientModel(model, params)->gradient(f, P.p, gx, gy);
+    };
+    const std::string mirror = "corrected; correctedCoeffs { dryWalls mirror; }";
+    std::vector<double> a, b;
+    gradient("corrected", 1e4, a);
+    gradient(mirror, 1e4, b);
+    std::printf("pressed particle's dp/dy: dryWalls zero %.4g Pa/m, mirror %.4g Pa/m\n", a[pressed], b[pressed]);
+    EXPECT_LE(a[pressed], 0.0);  // not pushed off the roof
+    EXPECT_GT(b[pressed], 0.3 * 1e4 / l0);  // pushed down by its own pressure (0.48 p / l0 measured)
+    for (std::size_t i = 0; i < P.nFluid; ++i)
+        if (i != pressed) EXPECT_EQ(a[i], b[i]) << i;  // surface neighbours: unchanged
+    const double contactLine = 0.9 * params.rhoG * params.reGradient;
+    gradient("corrected", contactLine, a);
+    gradient(mirror, contactLine, b);
+    for (std::size_t i = 0; i < P.nFluid; ++i) EXPECT_EQ(a[i], b[i]) << i;
+}
+
 namespace {
 
 double laplacianError(const std::string& scheme, double perturbation)
