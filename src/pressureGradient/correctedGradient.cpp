@@ -34,6 +34,8 @@
 // line, whose own hydrostatic pressure would push it down the wall) nothing
 // changes. Neutral on the free decay; it lowered the round-off ensemble's
 // mean speed but did not remove the jet tip's push (docs/stability.md).
+// With `surfacePairs conservative` it has nothing to add: a dry-wall pair
+// there already takes p_i + 0.
 
 #include "PressureGradientModel.hpp"
 
@@ -63,7 +65,8 @@ public:
     {
         const Particles& P = f.particles;
         const double floor = clamp_ ? 0.0 : -1e300, lattice = n0_ / dimension;
-        const std::size_t nf = P.nFluid;
+        // A dry solid neighbour (wall or dummy without pressure) that `dryWalls mirror` replaces.
+        const auto mirrored = [&](std::size_t j) { return mirror_ && j >= P.nFluid && p[j] <= 0; };
 #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < P.nFluid; ++i) {
             double pref = std::max(p[i], floor);
@@ -74,18 +77,16 @@ public:
                 mxx += w * q.dx * q.dx;
                 mxy += w * q.dx * q.dy;
                 myy += w * q.dy * q.dy;
-                if (minimum_ && !(mirror_ && q.j >= nf && p[q.j] <= 0)) pref = std::min(pref, std::max(p[q.j], floor));
+                if (minimum_ && !mirrored(q.j)) pref = std::min(pref, std::max(p[q.j], floor));
             }, f.gradientLimit);
             const double pm = std::max(std::max(p[i], floor) - mirrorAbove_, 0.0);
             double sx, sy, tx = 0, ty = 0;
             if (symmetric_)
                 splitSums(f, p, i, pref, floor, sx, sy, tx, ty);
-            else if (mirror_)
-                pairSum(f, i, re_, [&](std::size_t j) {
-                    return j >= nf && p[j] <= 0 ? std::max(pm - pref, 0.0) : std::max(p[j], floor) - pref;
-                }, sx, sy);
             else
-                pairSum(f, i, re_, [&](std::size_t j) { return std::max(p[j], floor) - pref; }, sx, sy);
+                pairSum(f, i, re_, [&](std::size_t j) {
+                    return mirrored(j) ? std::max(pm - pref, 0.0) : std::max(p[j], floor) - pref;
+                }, sx, sy);
             const double det = mxx * myy - mxy * mxy;
             if (det > minDet_ * lattice * lattice) {
                 gx[i] = (myy * sx - mxy * sy) / det + tx;
