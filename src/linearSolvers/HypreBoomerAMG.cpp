@@ -5,6 +5,7 @@
 #include <HYPRE_IJ_mv.h>
 #include <HYPRE_krylov.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
 #include <mpi.h>
 
 #include <chrono>
@@ -108,10 +109,55 @@ std::string BoomerAMGSettings::describe() const
     return os.str();
 }
 
+namespace {
+
+// Every row holds its diagonal first: hypre's layout, which its smoothers
+// and coarsening read without a search.
+bool diagonalFirst(const SparseMatrix& A)
+{
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    for (Eigen::Index i = 0; i < A.rows(); ++i)
+        if (outer[i] == outer[i + 1] || inner[outer[i]] != i) return false;
+    return true;
+}
+
+// hypre's ParCSR matrix over A's own arrays (one process: every column is in
+// the diagonal block), so the pressure matrix is held once, not twice.
+hypre_ParCSRMatrix* viewOf(const SparseMatrix& A)
+{
+    const auto n = static_cast<HYPRE_BigInt>(A.rows());
+    HYPRE_BigInt starts[2] = {0, n};
+    hypre_ParCSRMatrix* M =
+        hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, starts, starts, 0, static_cast<HYPRE_Int>(A.nonZeros()), 0);
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(M);
+    hypre_CSRMatrixI(diag) = const_cast<HYPRE_Int*>(A.outerIndexPtr());
+    hypre_CSRMatrixJ(diag) = const_cast<HYPRE_Int*>(A.innerIndexPtr());
+    hypre_CSRMatrixData(diag) = const_cast<HYPRE_Real*>(A.valuePtr());
+    hypre_CSRMatrixSetDataOwner(diag, 0);
+    hypre_CSRMatrixInitialize(hypre_ParCSRMatrixOffd(M));  // no columns: its row pointers, all zero
+    hypre_ParCSRMatrixSetNumNonzeros(M);
+    return M;
+}
+
+void releaseView(hypre_ParCSRMatrix* M)
+{
+    // hypre frees a matrix's row pointers even when it does not own the data.
+    hypre_CSRMatrix* diag = hypre_ParCSRMatrixDiag(M);
+    hypre_CSRMatrixI(diag) = nullptr;
+    hypre_CSRMatrixJ(diag) = nullptr;
+    hypre_CSRMatrixData(diag) = nullptr;
+    hypre_ParCSRMatrixDestroy(M);
+}
+
+} // namespace
+
 struct HypreBoomerAMGCG::Impl {
     HYPRE_Solver amg = nullptr, pcg = nullptr;
     // Only the current matrix is kept: BoomerAMG's solve takes its finest
-    // level from the matrix it is given, the coarse levels are its own.
+    // level from the matrix it is given, the coarse levels are its own. It
+    // is a view of the caller's arrays when they have hypre's layout, else a copy.
+    hypre_ParCSRMatrix* view = nullptr;
     HYPRE_IJMatrix current = nullptr;
     HYPRE_IJVector b = nullptr, x = nullptr;
     HYPRE_Int n = -1;
@@ -122,9 +168,30 @@ struct HypreBoomerAMGCG::Impl {
     {
         if (pcg) HYPRE_ParCSRPCGDestroy(pcg);
         if (amg) HYPRE_BoomerAMGDestroy(amg);
-        if (current) HYPRE_IJMatrixDestroy(current);
+        dropMatrix();
         if (b) HYPRE_IJVectorDestroy(b);
         if (x) HYPRE_IJVectorDestroy(x);
+    }
+
+    void dropMatrix()
+    {
+        if (view) releaseView(view);
+        if (current) HYPRE_IJMatrixDestroy(current);
+        view = nullptr;
+        current = nullptr;
+    }
+
+    HYPRE_ParCSRMatrix matrixOf(const SparseMatrix& A)
+    {
+        dropMatrix();
+        if (diagonalFirst(A)) {
+            view = viewOf(A);
+            return reinterpret_cast<HYPRE_ParCSRMatrix>(view);
+        }
+        current = copy(A);
+        HYPRE_ParCSRMatrix pA;
+        HYPRE_IJMatrixGetObject(current, reinterpret_cast<void**>(&pA));
+        return pA;
     }
 
     void resize(HYPRE_Int size)
@@ -174,16 +241,13 @@ int HypreBoomerAMGCG::solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eig
     Impl& m = *impl_;
     const auto n = static_cast<HYPRE_Int>(A.rows());
     m.resize(n);
-    if (m.current) HYPRE_IJMatrixDestroy(m.current);
-    m.current = m.copy(A);
+    HYPRE_ParCSRMatrix pA = m.matrixOf(A);
 
     HYPRE_IJVectorSetValues(m.b, n, m.rows.data(), b.data());
     HYPRE_IJVectorSetValues(m.x, n, m.rows.data(), x.data());
     HYPRE_IJVectorAssemble(m.b);
     HYPRE_IJVectorAssemble(m.x);
-    HYPRE_ParCSRMatrix pA;
     HYPRE_ParVector pb, px;
-    HYPRE_IJMatrixGetObject(m.current, reinterpret_cast<void**>(&pA));
     HYPRE_IJVectorGetObject(m.b, reinterpret_cast<void**>(&pb));
     HYPRE_IJVectorGetObject(m.x, reinterpret_cast<void**>(&px));
 

@@ -36,6 +36,9 @@ public:
     virtual std::string describe() const { return name_; }
     // Statistics for the end of the run ("" when there are none).
     virtual std::string summary() const { return ""; }
+    // Whether each row should hold its diagonal first (hypre's layout: the
+    // matrix is then used in place, without a copy). Any order is accepted.
+    virtual bool wantsDiagonalFirst() const { return false; }
 
 protected:
     explicit LinearSolver(const Dictionary& dict, std::string name);

@@ -39,6 +39,8 @@ public:
         return "PCG, preconditioner " + (amg_ ? amgSettings_.describe() : preconditioner_);
     }
 
+    bool wantsDiagonalFirst() const override { return amg_ != nullptr; }
+
     std::string summary() const override
     {
         if (!amg_) return "";

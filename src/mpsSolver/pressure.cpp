@@ -4,6 +4,8 @@
 // over fluid and wall neighbours (dummies are not unknowns). The matrix keeps
 // one row per fluid and wall particle; a surface particle's row is p_i = 0 and
 // its column is dropped, so the size and storage never change between steps.
+// Columns are in increasing order, or with the diagonal first where the
+// solver asks for it (hypre then uses the matrix in place).
 
 #include "MpsSolver.hpp"
 #include "mpsOperators/Operators.hpp"
@@ -44,6 +46,7 @@ void MpsSolver::assemblePressureMatrix(double dt)
     outer = A_.outerIndexPtr();
     int* inner = A_.innerIndexPtr();
     double* val = A_.valuePtr();
+    const bool diagonalFirst = solver_->wantsDiagonalFirst();
 
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
@@ -54,7 +57,7 @@ void MpsSolver::assemblePressureMatrix(double dt)
             rhs_[static_cast<Eigen::Index>(i)] = 0.0;
             continue;
         }
-        int diagPos = -1;
+        int diagPos = diagonalFirst ? k++ : -1;
         double diag = diag0;
         // Dummies (j >= n) are not unknowns: the negated Laplacian over fluid and wall neighbours.
         forEachPair(P.x, P.y, f_.neighbours, i, re, [&](const Pair& p) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 using namespace mps;
@@ -117,6 +118,58 @@ TEST(BoomerAMG, ReusedHierarchySolvesEachChangedMatrixExactly)
         EXPECT_LE((x - exact).norm() / exact.norm(), 1e-8) << "solve " << k;
     }
     EXPECT_NE(amg->summary().find("3 hierarchy setups"), std::string::npos) << amg->summary();  // solves 1, 4, 7
+}
+
+namespace {
+
+// The same matrix with each row's diagonal moved to the front, the layout
+// the pressure assembly writes for BoomerAMG (hypre then reads it in place).
+SparseMatrix diagonalFirst(const SparseMatrix& A)
+{
+    SparseMatrix D = A;
+    for (Eigen::Index i = 0; i < D.outerSize(); ++i) {
+        int* inner = D.innerIndexPtr() + D.outerIndexPtr()[i];
+        double* val = D.valuePtr() + D.outerIndexPtr()[i];
+        const int len = D.outerIndexPtr()[i + 1] - D.outerIndexPtr()[i];
+        for (int k = len - 1; k > 0; --k)
+            if (inner[k] == i) {
+                std::rotate(inner, inner + k, inner + k + 1);
+                std::rotate(val, val + k, val + k + 1);
+                break;
+            }
+    }
+    return D;
+}
+
+} // namespace
+
+TEST(BoomerAMG, MatrixReadInPlaceGivesTheCopiedMatrixsAnswer)
+{
+    // With the diagonal first, hypre reads the caller's arrays in place; in
+    // any other layout it copies them (and puts the diagonal first). Both
+    // must be the same operator: the same iterations and the same answer to
+    // round-off (the rows are summed in another order) over solves with a
+    // changing matrix and a reused hierarchy; the other solvers accept the
+    // layout too.
+    SparseMatrix A = poisson(30);
+    ASSERT_NE(A.innerIndexPtr()[A.outerIndexPtr()[5]], 5);  // sorted: the diagonal is not first
+    const std::string dict = "solver PCG; preconditioner { preconditioner BoomerAMG; reuse 3; } tolerance 1e-10;";
+    auto copied = solver(dict), inPlace = solver(dict);
+    Eigen::VectorXd b = Eigen::VectorXd::Random(A.rows());
+    Eigen::VectorXd x1 = Eigen::VectorXd::Zero(A.rows()), x2 = x1;
+    for (int k = 0; k < 4; ++k) {
+        for (int i = 0; i < A.outerSize(); ++i)
+            for (SparseMatrix::InnerIterator it(A, i); it; ++it)
+                if (it.row() == it.col()) it.valueRef() *= 1.05;
+        const SparseMatrix D = diagonalFirst(A);
+        SolverPerformance p1 = copied->solve(A, b, x1), p2 = inPlace->solve(D, b, x2);
+        EXPECT_TRUE(p1.converged && p2.converged) << "solve " << k;
+        EXPECT_EQ(p1.iterations, p2.iterations) << "solve " << k;
+        EXPECT_LE((x1 - x2).norm() / x1.norm(), 1e-10) << "solve " << k;  // measured 3e-13 to 2e-12
+    }
+    Eigen::VectorXd x3 = Eigen::VectorXd::Zero(A.rows());
+    EXPECT_TRUE(solver("solver PCG; preconditioner diagonal; tolerance 1e-10;")->solve(diagonalFirst(A), b, x3).converged);
+    EXPECT_LE((x3 - x1).norm() / x1.norm(), 1e-8);
 }
 
 namespace {

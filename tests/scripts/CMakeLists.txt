@@ -12,6 +12,11 @@ set_tests_properties(scripts_python PROPERTIES LABELS scripts TIMEOUT 120)
 add_test(NAME scripts_benchmarkQuick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/benchmarkQuickTest.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts_benchmarkQuick PROPERTIES LABELS scripts TIMEOUT 300)
 
+# tutorials/accuracyCost/Allrun -quick: every case, method and knob runs, is
+# tabulated and plotted; the time-step knob acts on every case.
+add_test(NAME scripts_accuracyCostQuick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/accuracyCostQuickTest.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(scripts_accuracyCostQuick PROPERTIES LABELS scripts TIMEOUT 600)
+
 # The hard-case suite's short version, one test a scene (tutorials/stability,
 # docs/stability.md); roofSlam is sloshing_roofImpactTests.
 foreach(scene violentSway highFill lowFill largeRoll damBreakWallImpact fallingBlock suddenStop longRun coarse)
