@@ -6,17 +6,7 @@
 # steps of the base's 0.2, also in the still tank, where the Courant number
 # alone would not bind. Nothing about accuracy is asserted at these spacings.
 #   accuracyCostQuickTest.sh PROJECT_DIR
-project="$1"
-. "$project/etc/bashrc" || exit 1
-work=$(mktemp -d "${TMPDIR:-/tmp}/accuracyCostQuickTest.XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-cp -r "$project/tutorials/accuracyCost" "$work/"
-cd "$work/accuracyCost" || exit 1
-./Allclean  # the copy may carry runs of an earlier map in this tree
-./Allrun -quick || { echo "FAILED: Allrun -quick exited $?"; exit 1; }
-
-failures=0
-fail() { echo "FAILED: $*"; failures=$((failures + 1)); }
+. "${0%/*}/quickTutorialRun.sh" "$1" tutorials/accuracyCost
 csv=results/accuracyCost.csv
 [ -f "$csv" ] || { echo "FAILED: no $csv"; exit 1; }
 # 3 cases x (4 methods at one l0 + 3 tolerances + 3 maxCo).

@@ -4,17 +4,7 @@
 # (particles, steps, a time per step, stage times, PPE iterations, memory).
 # Nothing about speed is asserted: the figures are printed.
 #   benchmarkQuickTest.sh PROJECT_DIR
-project="$1"
-. "$project/etc/bashrc" || exit 1
-work=$(mktemp -d "${TMPDIR:-/tmp}/benchmarkQuickTest.XXXXXX") || exit 1
-trap 'rm -rf "$work"' EXIT
-cp -r "$project/tutorials/benchmark" "$work/"
-cd "$work/benchmark" || exit 1
-./Allclean  # the copy may carry cases of an earlier run in this tree
-./Allrun -quick || { echo "FAILED: Allrun -quick exited $?"; exit 1; }
-
-failures=0
-fail() { echo "FAILED: $*"; failures=$((failures + 1)); }
+. "${0%/*}/quickTutorialRun.sh" "$1" tutorials/benchmark
 csv=results/benchmark.csv
 [ -f "$csv" ] || { echo "FAILED: no $csv"; exit 1; }
 # Runs expected: dsme008 x 3 solvers, dsme004 x 2, threads x 1, scaling 2 sizes x 2 solvers.
