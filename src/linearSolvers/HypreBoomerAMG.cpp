@@ -163,6 +163,7 @@ struct HypreBoomerAMGCG::Impl {
     HYPRE_Int n = -1;
     std::vector<HYPRE_Int> rows, lengths, zeros;
     int solvesSinceSetup = 0, firstIterations = 0, lastIterations = 0;
+    bool discarded = false;
 
     ~Impl()
     {
@@ -251,7 +252,7 @@ int HypreBoomerAMGCG::solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eig
     HYPRE_IJVectorGetObject(m.b, reinterpret_cast<void**>(&pb));
     HYPRE_IJVectorGetObject(m.x, reinterpret_cast<void**>(&px));
 
-    const bool rebuild = !m.amg || m.solvesSinceSetup >= settings_.reuse ||
+    const bool rebuild = !m.amg || m.discarded || m.solvesSinceSetup >= settings_.reuse ||
                          m.lastIterations > settings_.reuseIterationGrowth * std::max(m.firstIterations, 1);
     if (rebuild) {
         auto t0 = std::chrono::steady_clock::now();
@@ -283,6 +284,7 @@ int HypreBoomerAMGCG::solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eig
         HYPRE_PCGSetPrecond(m.pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                             reinterpret_cast<HYPRE_PtrToSolverFcn>(keepHierarchy), m.amg);
         m.solvesSinceSetup = 0;
+        m.discarded = false;
         ++stats_.setups;
         stats_.setupSeconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
@@ -301,6 +303,11 @@ int HypreBoomerAMGCG::solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eig
     m.lastIterations = iterations;
     ++m.solvesSinceSetup;
     return iterations;
+}
+
+void HypreBoomerAMGCG::discardHierarchy()
+{
+    impl_->discarded = true;
 }
 
 } // namespace mps

@@ -49,6 +49,8 @@ public:
     int solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x, double target, int maxIter);
 
     const BoomerAMGStatistics& statistics() const { return stats_; }
+    // The next solve builds a new hierarchy (the unknowns were renumbered).
+    void discardHierarchy();
 
 private:
     struct Impl;

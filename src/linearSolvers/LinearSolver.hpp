@@ -39,6 +39,9 @@ public:
     // Whether each row should hold its diagonal first (hypre's layout: the
     // matrix is then used in place, without a copy). Any order is accepted.
     virtual bool wantsDiagonalFirst() const { return false; }
+    // The unknowns were renumbered (a re-sort into cell order): state kept
+    // from earlier matrices, such as a multigrid hierarchy, no longer fits.
+    virtual void unknownsRenumbered() {}
 
 protected:
     explicit LinearSolver(const Dictionary& dict, std::string name);

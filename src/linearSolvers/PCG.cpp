@@ -40,6 +40,10 @@ public:
     }
 
     bool wantsDiagonalFirst() const override { return amg_ != nullptr; }
+    void unknownsRenumbered() override
+    {
+        if (amg_) amg_->discardHierarchy();
+    }
 
     std::string summary() const override
     {

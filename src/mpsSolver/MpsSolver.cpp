@@ -29,6 +29,8 @@ MpsSolver::MpsSolver(Time& time) : time_(time)
     checkTimeStep();
     motion_ = MotionModel::New(time_.caseDir());
     readStartTime();
+    // A start without a written order (uniform/particleOrder) starts in cell order.
+    if (settings_.sortInterval > 0 && !orderRestored_) sortIntoCellOrder();
     associateDummies();
     // Neighbours, n* and flags of the start state, for function objects and output.
     searchNeighbours();
@@ -131,6 +133,8 @@ void MpsSolver::readSolution()
     settings_.detachedGroupsZero = m.getWordOf("detachedGroups", {"zeroPressure", "none"}, "zeroPressure") == "zeroPressure";
     settings_.clampNegativePressure = m.getWordOf("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
     settings_.neighbourSkin = m.getCheckedOrDefault<double>("neighbourSkin", 0.5, nonNegative, "neighbourSkin (× l0) must be >= 0");
+    settings_.sortInterval = m.getCheckedOrDefault<long>("sortInterval", 100, [](const long& v) { return v >= 0; },
+                                                         "sortInterval (steps between re-sorts into cell order, 0 never) must be >= 0");
     double height = std::max(domainMax_.y - domainMin_.y, params_.l0);
     double gmag = mag(phys_.g);
     settings_.maxSpeed = m.getCheckedOrDefault<double>("maxSpeed", 10.0 * std::sqrt(2.0 * std::max(gmag, 1.0) * height),
@@ -181,7 +185,10 @@ void MpsSolver::printSetup(std::ostream& os) const
        << "freeSurfaceModel       " << freeSurface_->describe() << '\n'
        << "pressureGradientModel  " << gradient_->describe() << '\n'
        << "particleShiftingModel  " << shifting_->describe() << '\n'
-       << "p solver               " << solver_->describe() << '\n';
+       << "p solver               " << solver_->describe() << '\n'
+       << "particle order         ";
+    if (settings_.sortInterval > 0) os << "cell order, re-sorted every " << settings_.sortInterval << " steps\n";
+    else os << "as read (sortInterval 0)\n";
     os << "time step              ";
     if (!time_.adjustTimeStep()) os << "fixed deltaT " << time_.deltaT() << " s\n";
     else {
@@ -210,6 +217,8 @@ void MpsSolver::printSetup(std::ostream& os) const
 
 void MpsSolver::step()
 {
+    // Before the last good state is taken, so it is in the order the step works in.
+    if (settings_.sortInterval > 0 && time_.timeIndex() % settings_.sortInterval == 0) sortIntoCellOrder();
     Particles& P = f_.particles;
     lastGood_ = P;  // copy-assign reuses capacity: no allocation after the first step
     lastGoodSurface_ = f_.surface;
@@ -249,6 +258,26 @@ void MpsSolver::searchNeighbours()
     if (near < re) f_.neighbours.buildNear(P.x, P.y, near + skin, near);
 }
 
+void MpsSolver::sortIntoCellOrder()
+{
+    {
+        auto s = profile_.time(Stage::neighbourSearch);
+        // Rows as high as the largest radius: a particle's neighbours lie within
+        // three rows. Not the list's radius: the order must not depend on the skin.
+        const double cell = std::max({params_.reNumberDensity, params_.reGradient, params_.reLaplacian});
+        if (!cellOrder_.sort(f_.particles, cell)) return;
+        // What a step reads from the one before, in the new order; the rest is recomputed.
+        cellOrder_.apply(f_.n);
+        cellOrder_.apply(f_.count);
+        cellOrder_.apply(f_.surface);
+        cellOrder_.apply(f_.surfaceVector);
+        cellOrder_.apply(gx_);
+        cellOrder_.apply(gy_);
+    }
+    solver_->unknownsRenumbered();
+    searchNeighbours();
+}
+
 void MpsSolver::rebuildIfMovedTooFar()
 {
     // The list holds pairs within re + skin at its build; it stays complete
@@ -285,7 +314,7 @@ std::string MpsSolver::nonFinitePositions() const
     while (i + 1 < P.size() && std::isfinite(moved2(i))) ++i;
     std::ostringstream os;
     os << "Non-finite values (inf or NaN): the position of " << (i < P.nFluid ? "fluid" : "boundary")
-       << " particle " << i << " is (" << P.x[i] << ' ' << P.y[i] << ") after the explicit step at time "
+       << " particle " << P.idOf(i) << " is (" << P.x[i] << ' ' << P.y[i] << ") after the explicit step at time "
        << time_.timeName() << ", its velocity (" << P.u[i] << ' ' << P.v[i] << ").\n  Check the fields of the "
        << "start time " << time_.startTimeName() << " (U, positions) for inf or nan.";
     return os.str();

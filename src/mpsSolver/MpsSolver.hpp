@@ -13,6 +13,7 @@
 #include "freeSurface/FreeSurfaceModel.hpp"
 #include "linearSolvers/LinearSolver.hpp"
 #include "motion/MotionModel.hpp"
+#include "particles/CellOrder.hpp"
 #include "mpsOperators/LaplacianScheme.hpp"
 #include "ppeSource/PpeSourceModel.hpp"
 #include "particleShifting/ParticleShiftingModel.hpp"
@@ -41,6 +42,7 @@ struct MpsSettings {
     bool clampNegativePressure = true;  // p := max(p, 0) after the solve (Koshizuka's removeNegativePressure)
     double neighbourSkin = 0.5;       // × l0, list radius margin
     double maxSpeed = 0;              // m/s, 0 = derived from the domain height
+    long sortInterval = 100;          // steps between re-sorts into cell order, 0 = never
     bool stopOnSolverFailure = true;  // solvers.p.onFailure fatal|warn
 };
 
@@ -92,6 +94,8 @@ private:
     void associateDummies();
 
     void searchNeighbours();
+    void sortIntoCellOrder();
+    void readParticleOrder(const std::string& file);
     void moveBoundary(double t);
     void explicitStep(double dt);
     void collide(double dt);
@@ -136,6 +140,8 @@ private:
     std::vector<double> lapU_, lapV_, gx_, gy_, du_, dv_, b_;
     double maxPressureAcceleration_ = 0;  // |∇p|/ρ of the last correction, for maxAccelerationCo
     DetachedGroups detachedGroups_;
+    CellOrder cellOrder_;
+    bool orderRestored_ = false;         // the start folder gave the particles' order
     SparseMatrix A_;
     Eigen::VectorXd rhs_, sol_;
     SolverPerformance lastSolve_;

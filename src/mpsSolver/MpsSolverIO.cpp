@@ -12,6 +12,7 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <numeric>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -56,6 +57,9 @@ void MpsSolver::readStartTime()
     P.p = readScalarField(field("p"));
     checkStartFields();
     const std::size_t nu = P.nUnknowns(), nf = P.nFluid;
+    P.id.resize(P.size());
+    std::iota(P.id.begin(), P.id.end(), 0);
+    if (fs::exists(fs::path(dir) / "uniform/particleOrder")) readParticleOrder((fs::path(dir) / "uniform/particleOrder").string());
 
     fs::path timeFile = fs::path(dir) / "uniform/time";
     if (fs::exists(timeFile)) {
@@ -96,6 +100,37 @@ void MpsSolver::readStartTime()
     sol_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(nu));
     lastGood_ = P;
     lastGoodSurface_ = f_.surface;
+}
+
+void MpsSolver::readParticleOrder(const std::string& file)
+{
+    // The order the run that wrote the folder held its particles in: a
+    // restart continues in it, bit for bit, until the next re-sort.
+    Particles& P = f_.particles;
+    const std::string name = time_.startTimeName() + "/uniform/particleOrder";
+    const std::string fix = "\n  It is the order a restart continues in; delete the file to read the particles in the "
+                            "order of the fields (the run is then equal to round-off only).";
+    if (readFieldSize(file, "labelField") != static_cast<long>(P.nFluid))
+        throw FoamError(name + " has " + std::to_string(readFieldSize(file, "labelField")) + " entries but " +
+                        time_.startTimeName() + "/positions has " + std::to_string(P.nFluid) +
+                        " fluid particles: it must list each fluid particle's index once" + fix);
+    std::vector<int> id = readLabelField(file);
+    id.resize(P.size());
+    std::iota(id.begin() + static_cast<long>(P.nFluid), id.end(), static_cast<int>(P.nFluid));
+    if (!isFluidPermutation(id, P.nFluid, P.size()))
+        throw FoamError(name + " is not a reordering of the fluid particles 0 to " + std::to_string(P.nFluid - 1) +
+                        ": an index is out of range or listed twice" + fix);
+    auto reorder = [&](auto& a) {
+        auto old = a;
+        for (std::size_t k = 0; k < P.nFluid; ++k) a[k] = old[static_cast<std::size_t>(id[k])];
+    };
+    reorder(P.x);
+    reorder(P.y);
+    reorder(P.u);
+    reorder(P.v);
+    reorder(P.p);
+    P.id = std::move(id);
+    orderRestored_ = true;
 }
 
 void MpsSolver::checkStartFields()
@@ -185,8 +220,12 @@ std::string MpsSolver::writeLastGoodState()
     return "\n  The last good state was written to time " + time_.timeName(lastGoodTime_) + ".";
 }
 
-void MpsSolver::writeState(const Particles& P, const std::vector<char>& surface, double t, long index, double dt)
+void MpsSolver::writeState(const Particles& state, const std::vector<char>& surfaceInOrder, double t, long index,
+                           double dt)
 {
+    // Time folders list the particles in id order, whatever order the run holds them in.
+    const Particles P = inIdOrder(state);
+    const std::vector<char> surface = inIdOrder(state, surfaceInOrder);
     const std::string name = time_.timeName(t);
     if (name == time_.startTimeName()) {
         std::ostringstream os;
@@ -209,12 +248,16 @@ void MpsSolver::writeState(const Particles& P, const std::vector<char>& surface,
         // Diagnostics of the last step (not read back): n*/n0 and |F|.
         std::vector<double> d(P.size(), 0.0);
         for (std::size_t i = 0; i < f_.n.size() && i < d.size(); ++i) d[i] = f_.n[i] / params_.numberDensity.n0;
-        writeScalarField(dir + "/nByN0", header("scalarField", "nByN0"), d, prec);
+        writeScalarField(dir + "/nByN0", header("scalarField", "nByN0"), inIdOrder(state, d), prec);
         std::fill(d.begin(), d.end(), 0.0);
         for (std::size_t i = 0; i < f_.surfaceVector.size() && i < d.size(); ++i) d[i] = f_.surfaceVector[i];
-        writeScalarField(dir + "/surfaceVector", header("scalarField", "surfaceVector"), d, prec);
+        writeScalarField(dir + "/surfaceVector", header("scalarField", "surfaceVector"), inIdOrder(state, d), prec);
         if (motionActive()) writeVectorField(dir + "/positions0", header("vectorField", "positions0"), x0_, y0_, prec);
         fs::create_directories(dir + "/uniform");
+        std::vector<int> order(state.id.begin(), state.id.begin() + static_cast<long>(std::min(state.id.size(), state.nFluid)));
+        if (order.size() == state.nFluid)
+            writeLabelField(dir + "/uniform/particleOrder", FieldHeader{"labelField", "particleOrder", name + "/uniform", fmt},
+                            order);
         std::ofstream os(dir + "/uniform/time");
         os << foamFileHeader({"dictionary", "time", name + "/uniform", WriteFormat::ascii}) << std::setprecision(17)
            << "value           " << t << ";\nname            \"" << name << "\";\nindex           " << index
@@ -222,7 +265,7 @@ void MpsSolver::writeState(const Particles& P, const std::vector<char>& surface,
         if (!os) throw FoamError("Cannot write " + dir + "/uniform/time");
     });
     time_.purge(name);
-    if (writeHook_) writeHook_(P, surface, t);
+    if (writeHook_) writeHook_(state, surfaceInOrder, t);
 }
 
 } // namespace mps

@@ -58,7 +58,8 @@ void MpsSolver::checkSafetyLimits()
             c = 3;
         if (c) {
 #pragma omp critical
-            if (bad < 0 || static_cast<long>(i) < bad) {
+            // The lowest id, so the message does not depend on the order held.
+            if (bad < 0 || P.idOf(i) < P.idOf(static_cast<std::size_t>(bad))) {
                 bad = static_cast<long>(i);
                 cause = c;
             }
@@ -67,7 +68,7 @@ void MpsSolver::checkSafetyLimits()
     if (bad < 0) return;
     std::size_t i = static_cast<std::size_t>(bad);
     std::ostringstream os;
-    os << "Safety limit: fluid particle " << i << " at time " << time_.timeName() << " s: ";
+    os << "Safety limit: fluid particle " << P.idOf(i) << " at time " << time_.timeName() << " s: ";
     if (cause == 1) os << "its position, velocity or pressure is not a number (the solution diverged)";
     if (cause == 2)
         os << "it left the tank: position (" << P.x[i] << ' ' << P.y[i] << ") is outside the tank (" << domainMin_.x

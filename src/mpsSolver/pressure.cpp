@@ -136,7 +136,7 @@ std::string MpsSolver::nonFiniteInPressureEquation() const
     const auto n = static_cast<Eigen::Index>(P.nUnknowns());
     auto particle = [&](Eigen::Index i) {
         return std::string(static_cast<std::size_t>(i) < P.nFluid ? "fluid" : "wall") + " particle " +
-               std::to_string(i);
+               std::to_string(P.idOf(static_cast<std::size_t>(i)));
     };
     std::ostringstream os;
     os << "Non-finite values (inf or NaN) in the pressure equation at time " << time_.timeName() << ": ";

@@ -78,7 +78,7 @@ vtkSmartPointer<vtkDataArray> pointArray(const std::string& name, const Particle
     if (name == "particleType") std::copy(P.type.begin(), P.type.end(), d);
     if (name == "freeSurface") std::copy_n(s.surface.begin(), std::min(n, s.surface.size()), d);
     if (name == "id")
-        for (std::size_t i = 0; i < n; ++i) d[i] = static_cast<int>(i);
+        for (std::size_t i = 0; i < n; ++i) d[i] = P.idOf(i);
     return a;
 }
 

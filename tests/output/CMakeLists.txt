@@ -21,6 +21,7 @@ endfunction()
 
 mps_output_test(vtkWrite)
 mps_output_test(restart)
+mps_output_test(cellOrder)
 mps_output_test(interrupt)
 mps_output_test(paraview)
 
