@@ -262,9 +262,12 @@ void MpsSolver::sortIntoCellOrder()
 {
     {
         auto s = profile_.time(Stage::neighbourSearch);
-        // Rows as high as the largest radius: a particle's neighbours lie within
-        // three rows. Not the list's radius: the order must not depend on the skin.
-        const double cell = std::max({params_.reNumberDensity, params_.reGradient, params_.reLaplacian});
+        // Rows one spacing high: lattice order, which the block generator writes
+        // and multigrid and the pair loops run fastest in (measured against rows
+        // as high as the Laplacian radius: those sped up the pair loops but made
+        // each BoomerAMG iteration 10 % slower). Fixed by l0, not the skin, so
+        // the order does not depend on the neighbour list.
+        const double cell = params_.l0;
         if (!cellOrder_.sort(f_.particles, cell)) return;
         // What a step reads from the one before, in the new order; the rest is recomputed.
         cellOrder_.apply(f_.n);

@@ -18,7 +18,7 @@ bool CellOrder::sort(Particles& P, double cell)
     if (nf == 0) return false;
     const double y0 = *std::min_element(P.y.begin(), P.y.begin() + static_cast<long>(nf));
     row_.resize(nf);
-    for (std::size_t i = 0; i < nf; ++i) row_[i] = static_cast<long>(std::floor((P.y[i] - y0) / cell));
+    for (std::size_t i = 0; i < nf; ++i) row_[i] = static_cast<long>(std::floor((P.y[i] - y0) / cell + 0.5));
     std::sort(order_.begin(), order_.end(), [&](int a, int b) {
         if (row_[a] != row_[b]) return row_[a] < row_[b];
         if (P.x[a] != P.x[b]) return P.x[a] < P.x[b];

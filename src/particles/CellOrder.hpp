@@ -1,6 +1,7 @@
 #pragma once
-// Keeps the fluid particles in cell order, so that the neighbours a pair
-// loop gathers lie close in memory. Lattice order, as mpsBlockParticles
+// Keeps the fluid particles in cell order (rows of cells one particle
+// spacing high), so that the neighbours a pair loop gathers lie close in
+// memory. Lattice order, as mpsBlockParticles
 // writes it, decays as the water mixes; re-sorting every so many steps
 // (MPS.sortInterval) restores it. The order is a function of the positions
 // alone (not of the order before), so a run is the same whatever order its
@@ -18,8 +19,9 @@ namespace mps {
 class CellOrder {
 public:
     // Reorders the fluid block [0, nFluid) of P (all its fields and P.id)
-    // row by row of cells of side `cell`, along x within a row, ties by y
-    // then id. Returns whether any particle changed slot.
+    // row by row, rows `cell` high and centred on y = min y + k cell (so a
+    // lattice of that spacing keeps its rows), along x within a row, ties by
+    // y then id. Returns whether any particle changed slot.
     bool sort(Particles& P, double cell);
 
     // Applies the last sort's reordering to another array of the fluid

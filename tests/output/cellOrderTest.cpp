@@ -100,10 +100,15 @@ TEST(CellOrder, AShuffledStartFolderGivesTheSameRunBitForBit)
 TEST(CellOrder, ARestartBetweenReSortsIsBitwise)
 {
     // Re-sorted every 3 steps, restarted at a time that is not a re-sort: the
-    // restart must take up the order uniform/particleOrder holds.
+    // restart must take up the order uniform/particleOrder holds. The start
+    // folders list the particles shuffled, so the order held is not the
+    // order of the fields.
     Case a("orderRestartA", 0.04, 0.02), b("orderRestartB", 0.04, 0.02);
     rollingTank(a, "3");
     rollingTank(b, "3");
+    std::vector<int> perm;
+    shuffleStartFolder(a, perm);
+    shuffleStartFolder(b, perm);
     a.set("endTime=0.04");
     ASSERT_EQ(runSolver(a), 0) << readText(a / "log.mpsSloshingFoam");
     b.set("endTime=0.02");
