@@ -58,15 +58,24 @@ void shuffleStartFolder(const Case& c, std::vector<int>& perm)
     mps::writeScalarField(dir + "/p", h("scalarField", "p"), permuted(p), 17);
 }
 
+// Two rolling tanks alike but for the start folders' order: b's is
+// shuffled, a's too when `shuffleBoth` (the same permutation, returned).
+std::vector<int> twoRollingTanks(const Case& a, const Case& b, const std::string& sortInterval, bool shuffleBoth)
+{
+    rollingTank(a, sortInterval);
+    rollingTank(b, sortInterval);
+    std::vector<int> perm;
+    if (shuffleBoth) shuffleStartFolder(a, perm);
+    shuffleStartFolder(b, perm);
+    return perm;
+}
+
 } // namespace
 
 TEST(CellOrder, AShuffledStartFolderGivesTheSameRunBitForBit)
 {
     Case a("orderA", 0.04, 0.02), b("orderB", 0.04, 0.02);
-    rollingTank(a, "5");
-    rollingTank(b, "5");
-    std::vector<int> perm;
-    shuffleStartFolder(b, perm);
+    const std::vector<int> perm = twoRollingTanks(a, b, "5", false);
     ASSERT_EQ(runSolver(a), 0) << readText(a / "log.mpsSloshingFoam");
     ASSERT_EQ(runSolver(b), 0) << readText(b / "log.mpsSloshingFoam");
     const auto names = timeNames(a);
@@ -104,11 +113,7 @@ TEST(CellOrder, ARestartBetweenReSortsIsBitwise)
     // folders list the particles shuffled, so the order held is not the
     // order of the fields.
     Case a("orderRestartA", 0.04, 0.02), b("orderRestartB", 0.04, 0.02);
-    rollingTank(a, "3");
-    rollingTank(b, "3");
-    std::vector<int> perm;
-    shuffleStartFolder(a, perm);
-    shuffleStartFolder(b, perm);
+    twoRollingTanks(a, b, "3", true);
     a.set("endTime=0.04");
     ASSERT_EQ(runSolver(a), 0) << readText(a / "log.mpsSloshingFoam");
     b.set("endTime=0.02");
