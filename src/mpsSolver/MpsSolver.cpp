@@ -131,6 +131,8 @@ void MpsSolver::readSolution()
                                                           "restitution must be in [0, 1]");
     settings_.compressibility = m.getCheckedOrDefault<double>("quasiCompressibility", 1e-8, nonNegative,
                                                               "quasiCompressibility (Pa^-1) must be >= 0");
+    settings_.compressibilityMeanTime = m.getCheckedOrDefault<double>(
+        "quasiCompressibilityMeanTime", 0.0, finiteNonNegative, "quasiCompressibilityMeanTime (s) must be >= 0 and finite");
     settings_.dummyPressure = m.getWordOf("dummyPressure", {"hydrostatic", "none"}, "hydrostatic") == "hydrostatic";
     settings_.detachedGroupsZero = m.getWordOf("detachedGroups", {"zeroPressure", "none"}, "zeroPressure") == "zeroPressure";
     settings_.clampNegativePressure = m.getWordOf("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
@@ -216,7 +218,12 @@ void MpsSolver::printSetup(std::ostream& os) const
     if (motionActive()) os << "    tank motion, " << motion_->describe() << '\n';
     if (settings_.collision)
         os << "    collision correction below " << settings_.collisionDistance << " l0, restitution " << settings_.restitution << '\n';
-    if (settings_.compressibility > 0) os << "    quasi-compressibility " << settings_.compressibility << " Pa^-1\n";
+    if (settings_.compressibility > 0) {
+        os << "    quasi-compressibility " << settings_.compressibility << " Pa^-1";
+        if (settings_.compressibilityMeanTime > 0)
+            os << " on p minus its running mean over " << settings_.compressibilityMeanTime << " s";
+        os << '\n';
+    }
     if (settings_.clampNegativePressure) os << "    negative pressure set to zero after the solve\n";
     if (settings_.dummyPressure) os << "    dummy-particle pressure in the gradient (wall + rho g dy)\n";
     if (f_.neumannWalls) os << "    Neumann walls: wall pressure extrapolated from the fluid, not solved for\n";
@@ -257,6 +264,7 @@ void MpsSolver::step()
     if (settings_.detachedGroupsZero) zeroDetachedGroups();
     assemblePressureMatrix(dt);
     solvePressure();
+    updatePressureMean(dt);
     correct(dt);
     if (shifting_->active()) shiftParticles(dt);
     checkSafetyLimits();

@@ -37,6 +37,7 @@ struct MpsSettings {
     double collisionDistance = 0.8;   // × l0
     double restitution = 0.2;
     double compressibility = 1e-8;    // Pa⁻¹, diagonal term κ ρ/Δt²
+    double compressibilityMeanTime = 0;  // s: κ acts on p - p̄, p̄ the running mean of p over it; 0: on p
     bool dummyPressure = true;        // dummies carry wall pressure + ρ g Δy in the gradient
     bool detachedGroupsZero = true;   // a PPE group with no p = 0 particle is set to p = 0
     bool clampNegativePressure = true;  // p := max(p, 0) after the solve (Koshizuka's removeNegativePressure)
@@ -99,6 +100,7 @@ private:
 
     void searchNeighbours();
     void sortIntoCellOrder();
+    void readPressureMean(const std::string& dir);
     void readParticleOrder(const std::string& file);
     void moveBoundary(double t);
     void explicitStep(double dt);
@@ -109,6 +111,7 @@ private:
     void zeroDetachedGroups();
     void assemblePressureMatrix(double dt);
     void solvePressure();
+    void updatePressureMean(double dt);
     // A row held at p = 0 and not solved for (a free surface, a dry or Neumann wall).
     bool fixedPressure(std::size_t i) const;
     // The ghost neighbours' diagonal of a `surfacePressure ghost` row i with Σ a_ij = support.

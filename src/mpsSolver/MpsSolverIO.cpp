@@ -56,6 +56,7 @@ void MpsSolver::readStartTime()
     P.v = uy;
     P.p = readScalarField(field("p"));
     checkStartFields();
+    if (settings_.compressibilityMeanTime > 0) readPressureMean(dir);
     const std::size_t nu = P.nUnknowns(), nf = P.nFluid;
     P.id.resize(P.size());
     std::iota(P.id.begin(), P.id.end(), 0);
@@ -102,6 +103,25 @@ void MpsSolver::readStartTime()
     lastGoodSurface_ = f_.surface;
 }
 
+void MpsSolver::readPressureMean(const std::string& dir)
+{
+    // A restart carries on the mean it stopped with (bit for bit); a start
+    // without one takes the start pressure, so a column at rest starts at rest.
+    Particles& P = f_.particles;
+    const fs::path file = fs::path(dir) / "pMean";
+    if (!fs::exists(file)) {
+        P.pMean = P.p;
+        return;
+    }
+    const std::string name = time_.startTimeName() + "/pMean";
+    if (readFieldSize(file.string(), "scalarField") != static_cast<long>(P.size()))
+        throw FoamError(name + " has " + std::to_string(readFieldSize(file.string(), "scalarField")) +
+                        " entries but " + time_.startTimeName() + "/positions has " + std::to_string(P.size()) +
+                        "\n  Delete it to start the mean from the folder's p.");
+    P.pMean = readScalarField(file.string());
+    requireFinite(name, P.pMean, nullptr);
+}
+
 void MpsSolver::readParticleOrder(const std::string& file)
 {
     // The order the run that wrote the folder held its particles in: a
@@ -129,6 +149,7 @@ void MpsSolver::readParticleOrder(const std::string& file)
     reorder(P.u);
     reorder(P.v);
     reorder(P.p);
+    if (!P.pMean.empty()) reorder(P.pMean);
     P.id = std::move(id);
     orderRestored_ = true;
 }
@@ -241,6 +262,7 @@ void MpsSolver::writeState(const Particles& state, const std::vector<char>& surf
         writeVectorField(dir + "/positions", header("vectorField", "positions"), P.x, P.y, prec);
         writeVectorField(dir + "/U", header("vectorField", "U"), P.u, P.v, prec);
         writeScalarField(dir + "/p", header("scalarField", "p"), P.p, prec);
+        if (!P.pMean.empty()) writeScalarField(dir + "/pMean", header("scalarField", "pMean"), P.pMean, prec);
         writeLabelField(dir + "/particleType", header("labelField", "particleType"), P.type);
         std::vector<int> fs(P.size(), 0);
         for (std::size_t i = 0; i < surface.size() && i < fs.size(); ++i) fs[i] = surface[i];

@@ -108,7 +108,8 @@ void MpsSolver::assemblePressureMatrix(double dt)
         if (diagPos < 0) diagPos = k++;
         inner[diagPos] = static_cast<int>(i);
         val[diagPos] = diag;
-        rhs_[static_cast<Eigen::Index>(i)] = b_[i] + wallHead;
+        const double mean = P.pMean.empty() ? 0.0 : diag0 * P.pMean[i];
+        rhs_[static_cast<Eigen::Index>(i)] = b_[i] + wallHead + mean;
     }
 }
 
@@ -197,6 +198,16 @@ void MpsSolver::solvePressure()
     for (std::size_t i = 0; i < n; ++i) P.p[i] = std::max(sol_[static_cast<Eigen::Index>(i)], floor);
     if (f_.neumannWalls) extrapolateWallPressure();
     setDummyPressure();
+}
+
+void MpsSolver::updatePressureMean(double dt)
+{
+    Particles& P = f_.particles;
+    if (P.pMean.empty()) return;
+    const double w = -std::expm1(-dt / settings_.compressibilityMeanTime);
+    const std::size_t n = P.nUnknowns();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) P.pMean[i] += w * (P.p[i] - P.pMean[i]);
 }
 
 void MpsSolver::extrapolateWallPressure()

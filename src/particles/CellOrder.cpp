@@ -33,6 +33,7 @@ bool CellOrder::sort(Particles& P, double cell)
     apply(P.u);
     apply(P.v);
     apply(P.p);
+    apply(P.pMean);  // empty: left alone
     apply(P.id);
     return true;  // types are all fluid in the block: unchanged
 }
@@ -45,6 +46,7 @@ Particles inIdOrder(const Particles& P)
     out.u = inIdOrder(P, P.u);
     out.v = inIdOrder(P, P.v);
     out.p = inIdOrder(P, P.p);
+    out.pMean = inIdOrder(P, P.pMean);
     out.type = P.type;  // fluid slots only are reordered
     out.nFluid = P.nFluid;
     out.nWall = P.nWall;

@@ -17,6 +17,7 @@ struct Particles {
     std::vector<double> x, y;   // position
     std::vector<double> u, v;   // velocity
     std::vector<double> p;      // pressure
+    std::vector<double> pMean;  // running mean of p (MPS.quasiCompressibilityMeanTime > 0), else empty
     std::vector<int> type;
     std::vector<int> id;        // the particle's index in id order; empty: the identity
     std::size_t nFluid = 0, nWall = 0, nDummy = 0;
@@ -26,6 +27,7 @@ struct Particles {
     void resize(std::size_t n)
     {
         x.resize(n); y.resize(n); u.resize(n); v.resize(n); p.resize(n); type.resize(n);
+        if (!pMean.empty()) pMean.resize(n);
         for (std::size_t k = id.empty() ? n : id.size(); k < n; ++k) id.push_back(static_cast<int>(k));
         if (id.size() > n) id.resize(n);
     }

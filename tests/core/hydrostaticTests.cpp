@@ -194,3 +194,22 @@ TEST(HydrostaticTank, GhostSurfaceAtRestKeepsRhoGDepth)
     EXPECT_LE(f.rmsAveraged, 0.025);
     EXPECT_NEAR(f.interiorDensity, 1.0, 0.02);
 }
+
+// `quasiCompressibility` on p itself (Ikeda et al.'s form) holds a resting
+// column up by compressing it: κ ρ/Δt² p balances the mixed source's density
+// term γ ρ/Δt² (n* - n0)/n0, so n*/n0 - 1 = κ p/γ, 1.6 % at the mean depth
+// (0.165 m) of the particles below 3 l0 for κ = 1e-7 and γ = 0.01 (the still
+// level sinks 4.4 mm). With `quasiCompressibilityMeanTime` it acts on p minus
+// its running mean, which at rest is p: the column must stand as if κ were
+// 0, while an impact shorter than the mean time still sees all of κ
+// (docs/stability.md, "Session 28"). Measured: n*/n0 1.0152 on p, 0.9998
+// on the departure (averaged pressure RMS 1.58 and 1.26 %).
+TEST(HydrostaticTank, CompressibilityOnThePressuresDepartureFromItsMeanLeavesAColumnAtRestAlone)
+{
+    const double predicted = 1e-7 * 1000 * 9.81 * 0.165 / 0.01;
+    Figures onP = runTank("MPS-MST", {{"MPS.quasiCompressibility", "1e-7"}});
+    Figures onMean = runTank("MPS-MST", {{"MPS.quasiCompressibility", "1e-7"}, {"MPS.quasiCompressibilityMeanTime", "0.03"}});
+    EXPECT_NEAR(onP.interiorDensity - 1, predicted, 0.3 * predicted);
+    EXPECT_LT(std::abs(onMean.interiorDensity - 1), 0.1 * predicted);
+    EXPECT_LE(onMean.rmsAveraged, 0.05);
+}

@@ -118,6 +118,21 @@ TEST(Restart, MovingTankRestartIsBitwise)
     expectSameRun(a, b);
 }
 
+TEST(Restart, ThePressureMeanIsWrittenAndCarriedOn)
+{
+    // With quasiCompressibilityMeanTime the PPE reads the running mean of p:
+    // a restart that took the folder's p as the mean would differ after one step.
+    Case a("pMeanA", 0.04, 0.02), b("pMeanB", 0.04, 0.02);
+    for (const Case* c : {&a, &b}) {
+        c->set("MPS.quasiCompressibility=1e-6, MPS.quasiCompressibilityMeanTime=0.01", "system/mpsSolution");
+        c->generate();
+    }
+    runBoth(a, b, 0.02, 0.04);
+    ASSERT_TRUE(fs::exists(b / "0.02/pMean"));
+    EXPECT_FALSE(readText(b / "0.02/pMean") == readText(b / "0.02/p"));
+    expectSameRun(a, b);
+}
+
 TEST(Restart, AfterASignalTheWriteScheduleAndTheFieldsContinue)
 {
     // Stopped at an arbitrary step by SIGTERM, restarted: the run still writes
