@@ -6,6 +6,7 @@
 
 #include "OutputTestSupport.hpp"
 
+#include "caseIO/FieldIO.hpp"
 #include "caseIO/Time.hpp"
 
 #include <set>
@@ -131,6 +132,27 @@ TEST(Restart, ThePressureMeanIsWrittenAndCarriedOn)
     ASSERT_TRUE(fs::exists(b / "0.02/pMean"));
     EXPECT_FALSE(readText(b / "0.02/pMean") == readText(b / "0.02/p"));
     expectSameRun(a, b);
+}
+
+TEST(Restart, APressureMeanOfTheWrongLengthIsRefusedByName)
+{
+    Case c("pMeanBroken", 0.04, 0.02);
+    c.set("MPS.quasiCompressibility=1e-6, MPS.quasiCompressibilityMeanTime=0.01", "system/mpsSolution");
+    c.generate();
+    c.set("endTime=0.02");
+    ASSERT_EQ(runSolver(c), 0) << readText(c / "log.mpsSloshingFoam");
+    const std::string file = (c / "0.02/pMean").string();
+    std::vector<double> mean = mps::readScalarField(file);
+    mean.pop_back();
+    mps::writeScalarField(file, mps::FieldHeader{"scalarField", "pMean", "0.02", mps::WriteFormat::ascii}, mean, 17);
+    const std::string before = readText(c / "0.02/p");
+    c.set("startFrom=latestTime, endTime=0.04");
+    EXPECT_NE(runSolver(c, "log.restart"), 0);
+    const std::string log = readText(c / "log.restart");
+    EXPECT_NE(log.find("0.02/pMean"), std::string::npos) << log;
+    EXPECT_NE(log.find("Delete it"), std::string::npos) << log;
+    EXPECT_EQ(readText(c / "0.02/p"), before);
+    EXPECT_FALSE(fs::exists(c / "0.04"));
 }
 
 TEST(Restart, AfterASignalTheWriteScheduleAndTheFieldsContinue)
