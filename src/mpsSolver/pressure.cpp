@@ -7,6 +7,13 @@
 // Columns are in increasing order, or with the diagonal first where the
 // solver asks for it (hypre then uses the matrix in place).
 //
+// `quasiCompressibilityMeanTime τ` (MPS in system/mpsSolution; not the
+// default): the κ term acts on p_i - p̄_i, p̄ the particle's running mean of p
+// over τ, so its right-hand side gains κ ρ/Δt² p̄_i. Ikeda's form (p̄ = 0)
+// holds a resting column up by compressing it, κ p/γ; with the mean, a
+// column at rest or a slow wave is solved incompressibly, and only an impact
+// short against τ is relaxed (docs/stability.md, "Session 28").
+//
 // `surfacePressure ghost` (MPS in system/mpsSolution; not the default): a
 // free-surface fluid particle that is being compressed is an unknown, not
 // p = 0. Its row fills the part of its Laplacian support that no particle
@@ -202,6 +209,8 @@ void MpsSolver::solvePressure()
 
 void MpsSolver::updatePressureMean(double dt)
 {
+    // An exponential mean: one value per particle, no history kept, and exact
+    // for a varying Δt.
     Particles& P = f_.particles;
     if (P.pMean.empty()) return;
     const double w = -std::expm1(-dt / settings_.compressibilityMeanTime);
