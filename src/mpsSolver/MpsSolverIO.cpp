@@ -114,8 +114,9 @@ void MpsSolver::readPressureMean(const std::string& dir)
         return;
     }
     const std::string name = time_.startTimeName() + "/pMean";
-    if (readFieldSize(file.string(), "scalarField") != static_cast<long>(P.size()))
-        throw FoamError(name + " has " + std::to_string(readFieldSize(file.string(), "scalarField")) +
+    const long size = readFieldSize(file.string(), "scalarField");
+    if (size != static_cast<long>(P.size()))
+        throw FoamError(name + " has " + std::to_string(size) +
                         " entries but " + time_.startTimeName() + "/positions has " + std::to_string(P.size()) +
                         "\n  Delete it to start the mean from the folder's p.");
     P.pMean = readScalarField(file.string());
