@@ -120,6 +120,8 @@ private:
     void setGhostDistances();
     void setDummyPressure();
     void extrapolateWallPressure();
+    double wallPressureFromFluid(std::size_t w) const;  // kernel mean of p_j + ρ g·(r_w - r_j) over fluid j
+    void startPressureMeanAtTheWalls();
     void correct(double dt);
     void shiftParticles(double dt);
     double largestPressureAcceleration() const;  // max |∇p|/ρ over fluid, from gx_, gy_
@@ -157,6 +159,7 @@ private:
     double maxPressureAcceleration_ = 0;  // |∇p|/ρ of the last correction, for maxAccelerationCo
     DetachedGroups detachedGroups_;
     CellOrder cellOrder_;
+    bool pMeanWallsFromFluid_ = false;  // no pMean in the start folder: the walls' mean is set at the first assembly
     bool orderRestored_ = false;         // the start folder gave the particles' order
     SparseMatrix A_;
     Eigen::VectorXd rhs_, sol_;

@@ -56,7 +56,7 @@ void MpsSolver::readStartTime()
     P.v = uy;
     P.p = readScalarField(field("p"));
     checkStartFields();
-    if (settings_.compressibilityMeanTime > 0) readPressureMean(dir);
+    if (settings_.compressibility > 0 && settings_.compressibilityMeanTime > 0) readPressureMean(dir);
     const std::size_t nu = P.nUnknowns(), nf = P.nFluid;
     P.id.resize(P.size());
     std::iota(P.id.begin(), P.id.end(), 0);
@@ -105,12 +105,15 @@ void MpsSolver::readStartTime()
 
 void MpsSolver::readPressureMean(const std::string& dir)
 {
-    // A restart carries on the mean it stopped with (bit for bit); a start
-    // without one takes the start pressure, so a column at rest starts at rest.
+    // A restart carries on the mean it stopped with (bit for bit). A start
+    // without one takes the folder's fluid pressure, so a column at rest
+    // starts at rest; the walls' start is set at the first assembly, when the
+    // neighbours are known.
     Particles& P = f_.particles;
     const fs::path file = fs::path(dir) / "pMean";
     if (!fs::exists(file)) {
         P.pMean = P.p;
+        pMeanWallsFromFluid_ = !f_.neumannWalls;
         return;
     }
     const std::string name = time_.startTimeName() + "/pMean";

@@ -54,6 +54,7 @@ void MpsSolver::assemblePressureMatrix(double dt)
     const double re = laplacian_->radius();
     const double diag0 = settings_.compressibility * phys_.rho / (dt * dt);
 
+    if (pMeanWallsFromFluid_) startPressureMeanAtTheWalls();
     source_->source(f_, dt, phys_.rho, b_);
     if (f_.surfaceUnknowns) setGhostDistances();
 
@@ -219,21 +220,38 @@ void MpsSolver::updatePressureMean(double dt)
     for (std::size_t i = 0; i < n; ++i) P.pMean[i] += w * (P.p[i] - P.pMean[i]);
 }
 
+double MpsSolver::wallPressureFromFluid(std::size_t w) const
+{
+    const Particles& P = f_.particles;
+    const double re = params_.reGradient;
+    double sum = 0, weights = 0;
+    forEachPair(P.x, P.y, f_.neighbours, w, re, [&](const Pair& q) {
+        const double W = weight(q.r(), re);
+        sum += W * (P.p[q.j] - params_.hydrostaticHead(q.dx, q.dy));  // p_j + ρ g·(r_w - r_j)
+        weights += W;
+    }, P.nFluid);
+    return weights > 0 ? std::max(sum / weights, 0.0) : 0.0;
+}
+
 void MpsSolver::extrapolateWallPressure()
 {
     Particles& P = f_.particles;
-    const std::size_t nf = P.nFluid, n = P.nUnknowns();
-    const double re = params_.reGradient;
 #pragma omp parallel for schedule(static)
-    for (std::size_t w = nf; w < n; ++w) {
-        double sum = 0, weights = 0;
-        forEachPair(P.x, P.y, f_.neighbours, w, re, [&](const Pair& q) {
-            const double W = weight(q.r(), re);
-            sum += W * (P.p[q.j] - params_.hydrostaticHead(q.dx, q.dy));  // p_j + ρ g·(r_w - r_j)
-            weights += W;
-        }, nf);
-        P.p[w] = weights > 0 ? std::max(sum / weights, 0.0) : 0.0;
-    }
+    for (std::size_t w = P.nFluid; w < P.nUnknowns(); ++w) P.p[w] = wallPressureFromFluid(w);
+}
+
+void MpsSolver::startPressureMeanAtTheWalls()
+{
+    // A start folder's walls hold p = 0 (mpsBlockParticles writes them so), and
+    // a mean started there would pull the walls' rows to 0 for a few τ. They
+    // start at what the fluid beside them holds, as a Neumann wall would; a dry
+    // wall starts at 0. Not from the first solve: an impulsive start (a tank
+    // set moving at t = 0) gives that solve a one-step pressure, which the
+    // mean would then hold for τ.
+    Particles& P = f_.particles;
+#pragma omp parallel for schedule(static)
+    for (std::size_t w = P.nFluid; w < P.nUnknowns(); ++w) P.pMean[w] = wallPressureFromFluid(w);
+    pMeanWallsFromFluid_ = false;
 }
 
 namespace {

@@ -61,18 +61,24 @@ TEST(ProbeSampling, DrySensorReadsZero)
     EXPECT_EQ(mps::probePressure(P, 0.1, 0.5, 0.021), 0.0);
 }
 
-TEST(Probes, HydrostaticTankReadsRhoGDepth)
+namespace {
+
+// Resting water in a 0.4 m open tank, l0 = 0.01, MPS-MST-MFS, top particle
+// centres at y = 0.3; `mps` adds entries to system/mpsSolution's MPS
+// dictionary. A particle stands for an l0 x l0 square, so the water ends at
+// 0.305, the height the gauges read (interfaceHeightTests) and the
+// hydrostatic test uses. Probes on both side-wall lines, on the bottom line
+// and inside, at depths of 0.15 m and more (a few per cent of a shallower
+// reading is below the resolution of l0 = 1 cm of water).
+const std::vector<std::pair<double, double>> tankProbes = {{0, 0.05}, {0, 0.15}, {0.2, 0}, {0.2, 0.1}, {0.4, 0.05}};
+const double tankSurface = 0.305;
+
+bool insideTheWater(const std::pair<double, double>& pt) { return pt.first > 0 && pt.first < 0.4 && pt.second > 0; }
+
+// Each probe's reading averaged over 0.2-1 s.
+std::vector<double> restingTankProbeMeans(const std::string& name, const std::string& mps)
 {
-    // Resting water in a 0.4 m open tank, l0 = 0.01, MPS-MST-MFS, top particle
-    // centres at y = 0.3. A particle stands for an l0 x l0 square, so the water
-    // ends at 0.305, the height the gauges read (interfaceHeightTests) and the
-    // hydrostatic test uses. Probes on both side-wall lines, on the bottom line
-    // and inside, at depths of 0.15 m and more (a few per cent of a shallower
-    // reading is below the resolution of l0 = 1 cm of water). The reading
-    // averaged over 0.2-1 s is compared with ρ g (0.305 - y): measured +0.2 %
-    // inside, +1 to +3 % on the walls (docs/sloshing.md), asserted within the
-    // issue's 5 %.
-    CaseDir dir("hydrostaticProbes");
+    CaseDir dir(name);
     CaseSpec s;
     s.l0 = 0.01;
     s.width = 0.4;
@@ -83,15 +89,17 @@ TEST(Probes, HydrostaticTankReadsRhoGDepth)
     s.adjustTimeStep = true;
     s.deltaT = 0.0005;
     s.writeInterval = 100000;
-    const std::vector<std::pair<double, double>> pts = {{0, 0.05}, {0, 0.15}, {0.2, 0}, {0.2, 0.1}, {0.4, 0.05}};
     std::string loc;
-    for (auto [x, y] : pts) loc += "(" + num(x) + " " + num(y) + " 0) ";
+    for (auto [x, y] : tankProbes) loc += "(" + num(x) + " " + num(y) + " 0) ";
     s.functions = probesDict(loc);
     writeCase(dir.str(), s);
-    ASSERT_EQ(runSolver(dir.str()), 0) << readFile(dir / "log.mpsSloshingFoam");
+    if (!mps.empty())
+        writeFile(dir / "system/mpsSolution", readFile(dir / "system/mpsSolution") + "MPS { " + mps + " }\n");
+    EXPECT_EQ(runSolver(dir.str()), 0) << readFile(dir / "log.mpsSloshingFoam");
     auto rows = readRows(dir / "postProcessing/probes/0/p");
-    ASSERT_GT(rows.size(), 1000u);
-    for (std::size_t k = 0; k < pts.size(); ++k) {
+    EXPECT_GT(rows.size(), 1000u);
+    std::vector<double> means;
+    for (std::size_t k = 0; k < tankProbes.size(); ++k) {
         double sum = 0;
         int n = 0;
         for (const auto& r : rows)
@@ -99,13 +107,48 @@ TEST(Probes, HydrostaticTankReadsRhoGDepth)
                 sum += r[k + 1];
                 ++n;
             }
-        const double surface = s.depth + 0.5 * s.l0;
-        const double expected = 1000 * 9.81 * (surface - pts[k].second), mean = sum / n;
-        std::printf("probe %zu (%g, %g): mean %.1f Pa, rho g depth %.1f Pa (%+.1f %%)\n", k, pts[k].first,
-                    pts[k].second, mean, expected, 100 * (mean / expected - 1));
-        EXPECT_NEAR(mean, expected, 0.05 * expected) << "probe " << k << " at (" << pts[k].first << ", " << pts[k].second << ")";
-        const bool inside = pts[k].first > 0 && pts[k].first < s.width && pts[k].second > 0;
-        if (inside) EXPECT_NEAR(mean, expected, 0.01 * expected) << "interior probe " << k;
+        means.push_back(n > 0 ? sum / n : 0.0);
+        const double expected = 1000 * 9.81 * (tankSurface - tankProbes[k].second);
+        std::printf("%s probe %zu (%g, %g): mean %.1f Pa, rho g depth %.1f Pa (%+.1f %%)\n", name.c_str(), k,
+                    tankProbes[k].first, tankProbes[k].second, means.back(), expected,
+                    100 * (means.back() / expected - 1));
+    }
+    return means;
+}
+
+} // namespace
+
+// Each reading against ρ g (0.305 - y): within the 5 %, and within
+// 1 % inside. Measured +0.6 % inside, +0 to +4 % on the walls.
+TEST(Probes, HydrostaticTankReadsRhoGDepth)
+{
+    const auto means = restingTankProbeMeans("hydrostaticProbes", "");
+    ASSERT_EQ(means.size(), tankProbes.size());
+    for (std::size_t k = 0; k < tankProbes.size(); ++k) {
+        const double expected = 1000 * 9.81 * (tankSurface - tankProbes[k].second);
+        EXPECT_NEAR(means[k], expected, 0.05 * expected) << "probe " << k;
+        if (insideTheWater(tankProbes[k])) {
+            EXPECT_NEAR(means[k], expected, 0.01 * expected) << "interior probe " << k;
+        }
+    }
+}
+
+// mpsBlockParticles writes the walls' start pressure as 0. A running mean of
+// p started from that folder held the walls' PPE rows towards 0 for a few τ
+// (τ = 1 s: the wall probes read 23-27 % below the run without κ). The walls'
+// mean starts from the fluid beside them instead; then the mean must not move
+// a resting tank's readings: within 2 % of the run without it on the walls
+// and 1 % inside (measured +1.3 % and +0.3 %).
+TEST(Probes, APressureMeanStartedFromAFolderWithoutOneLeavesTheWallsReadingAlone)
+{
+    const auto plain = restingTankProbeMeans("hydrostaticProbesPlain", "");
+    const auto mean = restingTankProbeMeans("hydrostaticProbesMean",
+                                            "quasiCompressibility 1e-6; quasiCompressibilityMeanTime 1;");
+    ASSERT_EQ(plain.size(), tankProbes.size());
+    ASSERT_EQ(mean.size(), tankProbes.size());
+    for (std::size_t k = 0; k < tankProbes.size(); ++k) {
+        const double tol = insideTheWater(tankProbes[k]) ? 0.01 : 0.02;
+        EXPECT_NEAR(mean[k], plain[k], tol * plain[k]) << "probe " << k;
     }
 }
 
