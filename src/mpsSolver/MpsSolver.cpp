@@ -133,6 +133,8 @@ void MpsSolver::readSolution()
                                                               "quasiCompressibility (Pa^-1) must be >= 0");
     settings_.compressibilityMeanTime = m.getCheckedOrDefault<double>(
         "quasiCompressibilityMeanTime", 0.0, finiteNonNegative, "quasiCompressibilityMeanTime (s) must be >= 0 and finite");
+    settings_.meanFallsAtOnce =
+        m.getWordOf("quasiCompressibilityMeanFall", {"averaged", "immediate"}, "averaged") == "immediate";
     settings_.dummyPressure = m.getWordOf("dummyPressure", {"hydrostatic", "none"}, "hydrostatic") == "hydrostatic";
     settings_.detachedGroupsZero = m.getWordOf("detachedGroups", {"zeroPressure", "none"}, "zeroPressure") == "zeroPressure";
     settings_.clampNegativePressure = m.getWordOf("negativePressure", {"clamp", "keep"}, "clamp") == "clamp";
@@ -221,7 +223,8 @@ void MpsSolver::printSetup(std::ostream& os) const
     if (settings_.compressibility > 0) {
         os << "    quasi-compressibility " << settings_.compressibility << " Pa^-1";
         if (settings_.compressibilityMeanTime > 0)
-            os << " on p minus its running mean over " << settings_.compressibilityMeanTime << " s";
+            os << " on p minus its running mean over " << settings_.compressibilityMeanTime << " s"
+               << (settings_.meanFallsAtOnce ? ", which follows a falling p at once" : "");
         os << '\n';
     }
     if (settings_.clampNegativePressure) os << "    negative pressure set to zero after the solve\n";

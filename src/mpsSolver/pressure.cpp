@@ -216,8 +216,13 @@ void MpsSolver::updatePressureMean(double dt)
     if (P.pMean.empty()) return;
     const double w = -std::expm1(-dt / settings_.compressibilityMeanTime);
     const std::size_t n = P.nUnknowns();
+    // `immediate`: a release (a column let go, the water leaving a wall) is
+    // as fast against τ as an impact, and a mean that lags a falling p holds
+    // the released water up; only a rise is held to the mean.
+    const bool fallsAtOnce = settings_.meanFallsAtOnce;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) P.pMean[i] += w * (P.p[i] - P.pMean[i]);
+    for (std::size_t i = 0; i < n; ++i)
+        P.pMean[i] = fallsAtOnce && P.p[i] < P.pMean[i] ? P.p[i] : P.pMean[i] + w * (P.p[i] - P.pMean[i]);
 }
 
 double MpsSolver::wallPressureFromFluid(std::size_t w) const

@@ -155,6 +155,48 @@ TEST(Restart, APressureMeanOfTheWrongLengthIsRefusedByName)
     EXPECT_FALSE(fs::exists(c / "0.04"));
 }
 
+// With `quasiCompressibilityMeanFall immediate` the mean follows a falling
+// pressure at once (a released column is not held up by the mean of its start
+// pressure), and a rising one over τ. From a mean set 1 kPa above p, after
+// 20 ms (τ = 10 ms) no solved particle's mean may lie above its p; the
+// averaged mean is still above p almost everywhere (e^-2 of the 1 kPa left).
+TEST(Restart, AMeanThatFallsAtOnceNeverLiesAboveThePressure)
+{
+    for (const char* fall : {"averaged", "immediate"}) {
+        SCOPED_TRACE(fall);
+        Case c(std::string("pMeanFall_") + fall, 0.04, 0.02);
+        c.set(std::string("MPS.quasiCompressibility=1e-6, MPS.quasiCompressibilityMeanTime=0.01, "
+                          "MPS.quasiCompressibilityMeanFall=") + fall, "system/mpsSolution");
+        c.generate();
+        c.set("endTime=0.02");
+        ASSERT_EQ(runSolver(c), 0) << readText(c / "log.mpsSloshingFoam");
+        const std::string file = (c / "0.02/pMean").string();
+        std::vector<double> mean = mps::readScalarField(file);
+        const std::vector<double> p = mps::readScalarField((c / "0.02/p").string());
+        ASSERT_EQ(mean.size(), p.size());
+        for (std::size_t i = 0; i < mean.size(); ++i) mean[i] = p[i] + 1000;
+        mps::writeScalarField(file, mps::FieldHeader{"scalarField", "pMean", "0.02", mps::WriteFormat::ascii}, mean, 17);
+        c.set("startFrom=latestTime, endTime=0.04");
+        ASSERT_EQ(runSolver(c, "log.restart"), 0) << readText(c / "log.restart");
+        const auto m = mps::readScalarField((c / "0.04/pMean").string()), q = mps::readScalarField((c / "0.04/p").string());
+        const auto type = mps::readLabelField((c / "0.04/particleType").string());
+        ASSERT_EQ(m.size(), q.size());
+        ASSERT_EQ(type.size(), q.size());
+        std::size_t solved = 0, above = 0;
+        for (std::size_t i = 0; i < m.size(); ++i) {
+            if (type[i] == 2) continue;  // dummies are not solved for and keep their mean
+            ++solved;
+            above += m[i] > q[i] + 1e-9 * (1 + std::abs(q[i]));
+        }
+        std::printf("%s: %zu of %zu solved particles have a mean above p\n", fall, above, solved);
+        if (std::string(fall) == "immediate") {
+            EXPECT_EQ(above, 0u);
+        } else {
+            EXPECT_GT(above, solved / 2);
+        }
+    }
+}
+
 TEST(Restart, AfterASignalTheWriteScheduleAndTheFieldsContinue)
 {
     // Stopped at an arbitrary step by SIGTERM, restarted: the run still writes
