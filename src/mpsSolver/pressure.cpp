@@ -218,7 +218,9 @@ void MpsSolver::updatePressureMean(double dt)
     const std::size_t n = P.nUnknowns();
     // `immediate`: a release (a column let go, the water leaving a wall) is
     // as fast against τ as an impact, and a mean that lags a falling p holds
-    // the released water up; only a rise is held to the mean.
+    // the released water up; only a rise is held to the mean. The price: p̄
+    // sits at p's recent minimum, so κ compresses the water on average and a
+    // resting wave is lost (docs/stability.md, "Session 29").
     const bool fallsAtOnce = settings_.meanFallsAtOnce;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)

@@ -71,19 +71,22 @@ namespace {
 // and inside, at depths of 0.15 m and more (a few per cent of a shallower
 // reading is below the resolution of l0 = 1 cm of water).
 const std::vector<std::pair<double, double>> tankProbes = {{0, 0.05}, {0, 0.15}, {0.2, 0}, {0.2, 0.1}, {0.4, 0.05}};
-const double tankSurface = 0.305;
+const double tankL0 = 0.01, tankWidth = 0.4, tankDepth = 0.3, tankSurface = tankDepth + 0.5 * tankL0;
 
-bool insideTheWater(const std::pair<double, double>& pt) { return pt.first > 0 && pt.first < 0.4 && pt.second > 0; }
+bool insideTheWater(const std::pair<double, double>& pt)
+{
+    return pt.first > 0 && pt.first < tankWidth && pt.second > 0;
+}
 
 // Each probe's reading averaged over 0.2-1 s.
 std::vector<double> restingTankProbeMeans(const std::string& name, const std::string& mps)
 {
     CaseDir dir(name);
     CaseSpec s;
-    s.l0 = 0.01;
-    s.width = 0.4;
+    s.l0 = tankL0;
+    s.width = tankWidth;
     s.height = 0.4;
-    s.depth = 0.3;
+    s.depth = tankDepth;
     s.roof = false;
     s.endTime = 1.0;
     s.adjustTimeStep = true;
