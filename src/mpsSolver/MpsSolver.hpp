@@ -121,6 +121,7 @@ private:
     void setGhostDistances();
     void setDummyPressure();
     void extrapolateWallPressure();
+    double pressureMeanWeight() const;
     double wallPressureFromFluid(std::size_t w) const;  // kernel mean of p_j + ρ g·(r_w - r_j) over fluid j
     void startPressureMeanAtTheWalls();
     void correct(double dt);

@@ -52,7 +52,7 @@ void MpsSolver::assemblePressureMatrix(double dt)
     const Particles& P = f_.particles;
     const std::size_t n = P.nUnknowns();
     const double re = laplacian_->radius();
-    const double diag0 = settings_.compressibility * phys_.rho / (dt * dt);
+    const double diag0 = settings_.compressibility * pressureMeanWeight() * phys_.rho / (dt * dt);
 
     if (pMeanWallsFromFluid_) startPressureMeanAtTheWalls();
     source_->source(f_, dt, phys_.rho, b_);
@@ -225,6 +225,17 @@ void MpsSolver::updatePressureMean(double dt)
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
         P.pMean[i] = fallsAtOnce && P.p[i] < P.pMean[i] ? P.p[i] : P.pMean[i] + w * (P.p[i] - P.pMean[i]);
+}
+
+double MpsSolver::pressureMeanWeight() const
+{
+    // κ on the departure grows with the weight its mean has gathered since
+    // the run began: the folder's p is a column at rest, and a column let go
+    // at t = 0 (a dam break) must fall as the incompressible one does while
+    // the mean learns the released pressure. Counted from beginTime, so a
+    // restart carries on bit for bit.
+    if (settings_.compressibilityMeanTime <= 0) return 1.0;
+    return -std::expm1(-(time_.value() - time_.beginTime()) / settings_.compressibilityMeanTime);
 }
 
 double MpsSolver::wallPressureFromFluid(std::size_t w) const

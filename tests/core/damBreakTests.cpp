@@ -56,6 +56,21 @@ double frontRms(const std::string& methodName)
     return rms;
 }
 
+// The front Z = z/L at time t of MPS-MST-MFS, with `solution` set in system/mpsSolution.
+double frontAt(const std::string& name, double t, const std::vector<std::pair<std::string, std::string>>& solution)
+{
+    std::string dir = mpsTest::copyCase("damBreak/koshizukaOka2D", name);
+    mpsTest::setEntries(dir + "/system/mpsSchemes", mpsTest::method("MPS-MST-MFS"));
+    mpsTest::setEntries(dir + "/system/mpsSolution", solution);
+    mpsTest::setEntries(dir + "/system/controlDict", {{"endTime", std::to_string(t)}});
+    mpsTest::generate(dir);
+    double Z = 1;
+    mpsTest::runCase(dir, [&](const MpsSolver& s, const Time&) {
+        Z = surgeFrontPosition(s.fields(), s.parameters().reNumberDensity) / L;
+    });
+    return Z;
+}
+
 } // namespace
 
 // Measured RMS with the corrected gradient (the default since issue 9):
@@ -75,4 +90,24 @@ TEST(DamBreak, SurgeFrontMatchesKoshizukaOka)
         best = std::min(best, r);
     }
     EXPECT_LE(best, 0.40);
+}
+
+// κ on the pressure's departure from its mean starts from the folder's p,
+// the column at rest. Released at t = 0, the column's pressure falls within
+// a few steps while the mean follows over τ, so with all of κ at once the
+// collapse left the κ-free one: the front ran 0.077 L ahead of it at
+// t = 0.05 s (τ 0.1 s), and the Lobovsky front reached the far wall
+// 0.18 t sqrt(g/H) late.
+// κ now grows with the weight its mean has gathered, 1 - exp(-t/τ).
+// Measured: Z 1.2338 without κ, 1.2534 with it (1.3106 with all of κ
+// from the start).
+TEST(DamBreak, CompressibilityOnTheDepartureGrowsWithItsMeanSoAReleasedColumnFallsFreely)
+{
+    const double t = 0.05;
+    const double free = frontAt("damFree", t, {{"MPS.quasiCompressibility", "0"}});
+    const double onMean = frontAt("damOnMean", t, {{"MPS.quasiCompressibility", "1e-6"},
+                                                   {"MPS.quasiCompressibilityMeanTime", "0.1"}});
+    std::printf("front Z at t = %.2f s: %.4f without kappa, %.4f with it on the departure\n", t, free, onMean);
+    EXPECT_GT(free, 1.15);  // the column has collapsed
+    EXPECT_NEAR(onMean, free, 0.04);
 }
