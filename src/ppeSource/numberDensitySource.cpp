@@ -3,9 +3,22 @@
 // Under `MPS.surfacePressure ghost` a free-surface row cannot use n* - n0 (its
 // deficit is the missing support, not compression); it takes the step's own
 // compression instead, (n* - n^n)/n0 ≈ -Δt ∇·u*, relaxed alike.
+//
+// `gainTimeStep` (s, default 0: off): the term's gain is that of a step no
+// shorter than it, relaxation ρ/max(Δt, gainTimeStep)². Eq. 9 turns a fixed
+// compression into a correction that moves a particle the same distance
+// whatever the step, so a step shortened by a fast jet turns the same noise
+// into a faster kick, and the jet shortens the step further (traditional's
+// corner jet: 15 kPa per 1 % of compression at Δt = 1.4e-4 s,
+// docs/stability.md, "Sessions 29 and 30"). Held, a step shorter than it
+// moves a particle (Δt/gainTimeStep)² as far as eq. 9 would, so the kick's
+// speed falls with the step instead of rising.
 
 #include "PpeSourceModel.hpp"
 #include "mpsOperators/Operators.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace mps {
 
@@ -15,12 +28,15 @@ public:
         : n0_(params.numberDensity.n0), n0Gradient_(params.gradient.n0), re_(params.reGradient),
           relaxation_(coeffs.getCheckedOrDefault<double>("relaxation", 0.2,
                                                          [](const double& v) { return v > 0 && v <= 1; },
-                                                         "relaxation must be in (0, 1]"))
+                                                         "relaxation must be in (0, 1]")),
+          gainStep_(coeffs.getCheckedOrDefault<double>("gainTimeStep", 0.0, [](const double& v) { return std::isfinite(v) && v >= 0; },
+                                                       "gainTimeStep (s) must be >= 0 and finite (0: off)"))
     {
     }
     void source(const MpsFields& f, double dt, double rho, std::vector<double>& b) const override
     {
-        const double c = relaxation_ * rho / (dt * dt) / n0_, cd = relaxation_ * rho / dt;
+        const double gainStep = std::max(dt, gainStep_);
+        const double c = relaxation_ * rho / (gainStep * gainStep) / n0_, cd = relaxation_ * rho / dt;
         const Particles& P = f.particles;
         const std::size_t n = P.nUnknowns();
 #pragma omp parallel for schedule(static)
@@ -30,12 +46,13 @@ public:
     }
     std::string describe() const override
     {
-        return "numberDensity (eq. 9), relaxation " + std::to_string(relaxation_);
+        return "numberDensity (eq. 9), relaxation " + std::to_string(relaxation_) +
+               (gainStep_ > 0 ? ", gain held below a step of " + std::to_string(gainStep_) + " s" : "");
     }
     bool divergenceDriven() const override { return false; }
 
 private:
-    double n0_, n0Gradient_, re_, relaxation_;
+    double n0_, n0Gradient_, re_, relaxation_, gainStep_;
 };
 
 MPS_ADD_TO_RUN_TIME_SELECTION_TABLE(PpeSourceModel, NumberDensitySource, numberDensity)

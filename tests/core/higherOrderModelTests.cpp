@@ -329,6 +329,38 @@ TEST(SourceModels, DivergenceTermsBoundedOnADisorderedCloud)
         for (double div : {0.0, 3.0}) EXPECT_LT(sourceError(m, 0.1, div), 0.1) << m << " div " << div;
 }
 
+// The number-density source of eq. 9 is relaxation ρ/Δt² (n* - n0)/n0: a
+// fixed compression's pressure grows as 1/Δt², and when a jet shortens the
+// step the same noise drives a faster kick (traditional's corner jet,
+// docs/stability.md, "Session 29"). With `gainTimeStep` the gain is that of
+// a step no shorter than it: below it the source no longer grows.
+namespace {
+
+double numberDensitySourceAt(const std::string& coeffs, double dt)
+{
+    Cloud c = cloud(0.0);
+    const double n0 = c.params.numberDensity.n0;
+    std::fill(c.f.n.begin(), c.f.n.end(), 1.01 * n0);  // 1 % compressed
+    auto s = PpeSourceModel::New(Dictionary::readString("ppeSourceModel numberDensity; numberDensityCoeffs { " + coeffs + " }",
+                                                        "system/mpsSchemes"),
+                                 c.params);
+    std::vector<double> b(c.f.particles.size());
+    s->source(c.f, dt, 1000, b);
+    return b[c.interior.front()];
+}
+
+} // namespace
+
+TEST(SourceModels, NumberDensityGainIsHeldBelowGainTimeStep)
+{
+    const double eq9 = 0.2 * 1000 * 0.01;  // relaxation ρ (n* - n0)/n0, times 1/Δt²
+    EXPECT_NEAR(numberDensitySourceAt("", 1e-4), eq9 / 1e-8, 1e-9 * eq9 / 1e-8);
+    EXPECT_NEAR(numberDensitySourceAt("", 2e-4), eq9 / 4e-8, 1e-9 * eq9 / 4e-8);
+    for (double dt : {1e-4, 2e-4, 5e-4})
+        EXPECT_NEAR(numberDensitySourceAt("gainTimeStep 5e-4;", dt), eq9 / 25e-8, 1e-9 * eq9 / 25e-8) << dt;
+    EXPECT_NEAR(numberDensitySourceAt("gainTimeStep 5e-4;", 1e-3), eq9 / 1e-6, 1e-9 * eq9 / 1e-6);
+}
+
 // Particle shifting (Lind et al. 2012): on the lattice nothing moves; a
 // particle pressed towards a neighbour is moved back from it, at a rate set
 // by how far it travels in the step, never more than maxShift; free-surface
