@@ -20,6 +20,8 @@ struct MpsParameters {
     double rhoGx = 0, rhoGy = 0;  // ρ g: its components (Pa/m)
     // ρ g·Δr: the hydrostatic pressure gained over the displacement Δr = (dx, dy).
     double hydrostaticHead(double dx, double dy) const { return rhoGx * dx + rhoGy * dy; }
+    // The case's longest step (s): maxDeltaT under adjustTimeStep, else deltaT; 0 when none is set.
+    double longestStep = 0;
     double laplacianSupport = 0;  // Σ a_ij over the lattice within the Laplacian radius
 };
 

@@ -108,6 +108,9 @@ void MpsSolver::readSchemes()
     params_.gradient = latticeConstants(params_.l0, params_.reGradient);
     params_.laplacian = latticeConstants(params_.l0, params_.reLaplacian);
 
+    const bool maxDeltaTSet = time_.maxDeltaT() < 1e300;
+    params_.longestStep = time_.adjustTimeStep() ? (maxDeltaTSet ? time_.maxDeltaT() : 0.0) : time_.deltaT();
+
     laplacian_ = LaplacianScheme::New(schemes, params_.l0, params_.reLaplacian);
     source_ = PpeSourceModel::New(schemes, params_);
     freeSurface_ = FreeSurfaceModel::New(schemes, params_);

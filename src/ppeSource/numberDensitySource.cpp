@@ -4,8 +4,9 @@
 // deficit is the missing support, not compression); it takes the step's own
 // compression instead, (n* - n^n)/n0 ≈ -Δt ∇·u*, relaxed alike.
 //
-// `gainTimeStep` (s, default 0: off): the term's gain is that of a step no
-// shorter than it, relaxation ρ/max(Δt, gainTimeStep)². Eq. 9 turns a fixed
+// `gainTimeStep` (s, or `maxDeltaT`: the case's longest step; default 0:
+// off): the term's gain is that of a step no shorter than it,
+// relaxation ρ/max(Δt, gainTimeStep)². Eq. 9 turns a fixed
 // compression into a correction that moves a particle the same distance
 // whatever the step, so a step shortened by a fast jet turns the same noise
 // into a faster kick, and the jet shortens the step further (traditional's
@@ -22,6 +23,22 @@
 
 namespace mps {
 
+namespace {
+
+// A step (s), 0 (off), or `maxDeltaT`: the case's longest step (off when it has none).
+double gainStep(const Dictionary& coeffs, const MpsParameters& params)
+{
+    const Entry* e = coeffs.find("gainTimeStep");
+    if (e && !e->isDict() && e->tokens().size() == 1 && e->tokens().front().isWord()) {
+        coeffs.getWordOf("gainTimeStep", {"maxDeltaT"});  // any other word is an error naming the choices
+        return params.longestStep;
+    }
+    return coeffs.getCheckedOrDefault<double>("gainTimeStep", 0.0, [](const double& v) { return std::isfinite(v) && v >= 0; },
+                                              "gainTimeStep must be a step >= 0 (s; 0: off) or maxDeltaT");
+}
+
+} // namespace
+
 class NumberDensitySource : public PpeSourceModel {
 public:
     NumberDensitySource(const Dictionary& coeffs, const MpsParameters& params)
@@ -29,8 +46,7 @@ public:
           relaxation_(coeffs.getCheckedOrDefault<double>("relaxation", 0.2,
                                                          [](const double& v) { return v > 0 && v <= 1; },
                                                          "relaxation must be in (0, 1]")),
-          gainStep_(coeffs.getCheckedOrDefault<double>("gainTimeStep", 0.0, [](const double& v) { return std::isfinite(v) && v >= 0; },
-                                                       "gainTimeStep (s) must be >= 0 and finite (0: off)"))
+          gainStep_(gainStep(coeffs, params))
     {
     }
     void source(const MpsFields& f, double dt, double rho, std::vector<double>& b) const override

@@ -336,9 +336,10 @@ TEST(SourceModels, DivergenceTermsBoundedOnADisorderedCloud)
 // a step no shorter than it: below it the source no longer grows.
 namespace {
 
-double numberDensitySourceAt(const std::string& coeffs, double dt)
+double numberDensitySourceAt(const std::string& coeffs, double dt, double longestStep = 0)
 {
     Cloud c = cloud(0.0);
+    c.params.longestStep = longestStep;
     const double n0 = c.params.numberDensity.n0;
     std::fill(c.f.n.begin(), c.f.n.end(), 1.01 * n0);  // 1 % compressed
     auto s = PpeSourceModel::New(Dictionary::readString("ppeSourceModel numberDensity; numberDensityCoeffs { " + coeffs + " }",
@@ -359,6 +360,16 @@ TEST(SourceModels, NumberDensityGainIsHeldBelowGainTimeStep)
     for (double dt : {1e-4, 2e-4, 5e-4})
         EXPECT_NEAR(numberDensitySourceAt("gainTimeStep 5e-4;", dt), eq9 / 25e-8, 1e-9 * eq9 / 25e-8) << dt;
     EXPECT_NEAR(numberDensitySourceAt("gainTimeStep 5e-4;", 1e-3), eq9 / 1e-6, 1e-9 * eq9 / 1e-6);
+    // `maxDeltaT`: the case's longest step; a case without one keeps eq. 9.
+    EXPECT_NEAR(numberDensitySourceAt("gainTimeStep maxDeltaT;", 1e-4, 5e-4), eq9 / 25e-8, 1e-9 * eq9 / 25e-8);
+    EXPECT_NEAR(numberDensitySourceAt("gainTimeStep maxDeltaT;", 1e-4, 0), eq9 / 1e-8, 1e-9 * eq9 / 1e-8);
+    try {
+        numberDensitySourceAt("gainTimeStep deltaT;", 1e-4);
+        ADD_FAILURE() << "a word other than maxDeltaT was accepted";
+    } catch (const FoamError& e) {
+        EXPECT_NE(std::string(e.what()).find("maxDeltaT"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("gainTimeStep"), std::string::npos) << e.what();
+    }
 }
 
 // Particle shifting (Lind et al. 2012): on the lattice nothing moves; a
