@@ -202,8 +202,9 @@ TEST(HydrostaticTank, GhostSurfaceAtRestKeepsRhoGDepth)
 // level sinks 4.4 mm). With `quasiCompressibilityMeanTime` it acts on p minus
 // its running mean, which at rest is p: the column must stand as if κ were
 // 0, while an impact shorter than the mean time still sees all of κ
-// (docs/stability.md, "Session 28"). Measured: n*/n0 1.0152 on p, 0.9998
-// on the departure (averaged pressure RMS 1.58 and 1.26 %).
+// (docs/stability.md, "Session 28"). Measured: n*/n0 1.0152 on p, 0.9995
+// on the departure (averaged pressure RMS 1.58 and 1.46 %; session 30, κ
+// growing with its mean).
 TEST(HydrostaticTank, CompressibilityOnThePressuresDepartureFromItsMeanLeavesAColumnAtRestAlone)
 {
     const double predicted = 1e-7 * 1000 * 9.81 * 0.165 / 0.01;
