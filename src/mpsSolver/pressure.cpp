@@ -224,10 +224,7 @@ void MpsSolver::updatePressureMean(double dt)
     const bool fallsAtOnce = settings_.meanFallsAtOnce;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
-    {
-        const double pi = (f_.neumannWalls && i >= P.nFluid) ? P.p[i] : sol_[static_cast<Eigen::Index>(i)];
-        P.pMean[i] = fallsAtOnce && pi < P.pMean[i] ? pi : P.pMean[i] + w * (pi - P.pMean[i]);
-    }
+        P.pMean[i] = fallsAtOnce && P.p[i] < P.pMean[i] ? P.p[i] : P.pMean[i] + w * (P.p[i] - P.pMean[i]);
 }
 
 double MpsSolver::pressureMeanWeight() const

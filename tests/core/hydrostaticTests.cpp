@@ -203,7 +203,7 @@ TEST(HydrostaticTank, GhostSurfaceAtRestKeepsRhoGDepth)
 // its running mean, which at rest is p: the column must stand as if κ were
 // 0, while an impact shorter than the mean time still sees all of κ
 // (docs/stability.md, "Session 28"). Measured: n*/n0 1.0152 on p, 0.9995
-// on the departure (averaged pressure RMS 1.58 and 1.46 %; session 30, κ
+// on the departure (averaged pressure RMS 1.58 and 1.38 %; session 30, κ
 // growing with its mean).
 TEST(HydrostaticTank, CompressibilityOnThePressuresDepartureFromItsMeanLeavesAColumnAtRestAlone)
 {
