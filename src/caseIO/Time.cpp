@@ -78,7 +78,7 @@ void Time::read()
     maxAccelerationCo_ = d.getCheckedOrDefault<double>(
         "maxAccelerationCo", 0.25, [](const double& v) { return v >= 0 && v <= 1; },
         "maxAccelerationCo must be in [0, 1] (0 switches the acceleration limit off; 0.25 is the default)");
-    maxDeltaT_ = d.getCheckedOrDefault<double>("maxDeltaT", 1e300, positive, "maxDeltaT must be > 0");
+    maxDeltaT_ = d.getCheckedOrDefault<double>("maxDeltaT", unlimitedDeltaT, positive, "maxDeltaT must be > 0");
     runTimeModifiable_ = d.getOrDefault<bool>("runTimeModifiable", true);
 }
 
@@ -245,6 +245,12 @@ void Time::purge(const std::string& justWritten)
         if (written_.front() != startName_) removeTimeFolder(case_, written_.front());
         written_.erase(written_.begin());
     }
+}
+
+double Time::longestStep() const
+{
+    if (!adjustTimeStep_) return dt_;
+    return maxDeltaT_ < unlimitedDeltaT ? maxDeltaT_ : 0.0;
 }
 
 } // namespace mps

@@ -32,6 +32,8 @@ enum class WriteControl { timeStep, runTime, adjustableRunTime };
 
 class Time {
 public:
+    static constexpr double unlimitedDeltaT = 1e300;  // maxDeltaT when controlDict sets none
+
     explicit Time(const std::string& caseDir);
 
     const std::string& caseDir() const { return case_; }
@@ -58,6 +60,9 @@ public:
     // square × l0 in a step (0: off).
     double maxAccelerationCo() const { return maxAccelerationCo_; }
     double maxDeltaT() const { return maxDeltaT_; }
+    // The longest step the case takes: maxDeltaT under adjustTimeStep (0 when
+    // it sets none), else deltaT.
+    double longestStep() const;
     WriteFormat writeFormat() const { return format_; }
     int writePrecision() const { return writePrecision_; }
 
@@ -105,7 +110,7 @@ private:
     WriteFormat format_ = WriteFormat::ascii;
     int writePrecision_ = 6, timePrecision_ = 6;
     bool adjustTimeStep_ = false;
-    double maxCo_ = 0.2, maxAccelerationCo_ = 0.25, maxDeltaT_ = 1e300;
+    double maxCo_ = 0.2, maxAccelerationCo_ = 0.25, maxDeltaT_ = unlimitedDeltaT;
     bool runTimeModifiable_ = true;
     bool writeTime_ = false;
     bool stopRequested_ = false;

@@ -108,8 +108,7 @@ void MpsSolver::readSchemes()
     params_.gradient = latticeConstants(params_.l0, params_.reGradient);
     params_.laplacian = latticeConstants(params_.l0, params_.reLaplacian);
 
-    const bool maxDeltaTSet = time_.maxDeltaT() < 1e300;
-    params_.longestStep = time_.adjustTimeStep() ? (maxDeltaTSet ? time_.maxDeltaT() : 0.0) : time_.deltaT();
+    params_.longestStep = time_.longestStep();
 
     laplacian_ = LaplacianScheme::New(schemes, params_.l0, params_.reLaplacian);
     source_ = PpeSourceModel::New(schemes, params_);
