@@ -1,0 +1,45 @@
+#!/usr/bin/env python3
+"""Check a 2 mm case's mapped start against the 4 mm run it came from: the
+water's area and centroid (tank frame) must agree, to 1 % and 2 mm. A map
+taken from a mesh in another pose puts the water a sway amplitude off, and
+the fine run then starts with a void at one wall (docs/stability.md,
+"Session 33").
+
+    mappedCheck.py SOURCE_CASE FINE_CASE TIME
+"""
+import importlib.util
+import math
+import os
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+spec = importlib.util.spec_from_file_location("maxWaterSpeed", os.path.join(here, "maxWaterSpeed.py"))
+mws = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(mws)
+np = mws.np
+
+
+def water(case, time):
+    """Area (m^2) and centroid (m) of the water, cells of a uniform blockMesh."""
+    alpha = mws.internal_field(os.path.join(case, time, "alpha.water"), False).clip(0, 1)
+    nx = round(math.sqrt(len(alpha) * 0.8 / 0.5))
+    ny = len(alpha) // nx
+    i = np.arange(len(alpha))
+    x, y = (i % nx + 0.5) * 0.8 / nx, (i // nx + 0.5) * 0.5 / ny
+    area = alpha.sum() * mws.TANK_AREA / len(alpha)
+    return area, (alpha * x).sum() / alpha.sum(), (alpha * y).sum() / alpha.sum()
+
+
+def main(source, fine, time):
+    a0, x0, y0 = water(source, time)
+    a1, x1, y1 = water(fine, time)
+    print(f"water at t = {time}: area {a0:.5f} / {a1:.5f} m^2, centroid ({x0:.4f}, {y0:.4f}) / ({x1:.4f}, {y1:.4f}) m")
+    if abs(a1 - a0) > 0.01 * a0 or math.hypot(x1 - x0, y1 - y0) > 0.002:
+        sys.exit(f"mappedCheck.py: the mapped water in {fine}/{time} is not the source's: "
+                 "the meshes were in different poses while mapping")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    main(*sys.argv[1:])
