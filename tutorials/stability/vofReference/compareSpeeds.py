@@ -9,7 +9,8 @@ and the suite's speed bound, over one time window, as a figure.
 
 For a VOF table the figure shows the speed of the fastest particle's mass of
 water at l0 = 0.008 (its fifth column), the quantity that compares with a particle run's
-largest speed; --cells adds the largest speed of a cell with alpha > 0.5.
+largest speed; --l0 0.004 takes the mass of a particle at the paper's spacing instead (the
+sixth column); --cells adds the largest speed of a cell with alpha > 0.5.
 """
 import argparse
 import os
@@ -52,6 +53,8 @@ def main():
     ap.add_argument("--bound", type=float, required=True, help="the scene's speed bound (m/s)")
     ap.add_argument("--window", type=float, nargs=2, required=True, metavar=("T0", "T1"))
     ap.add_argument("--cells", action="store_true", help="also the fastest cell with alpha > 0.5")
+    ap.add_argument("--l0", type=float, choices=(0.008, 0.004), default=0.008,
+                    help="the particle spacing whose mass of water the VOF curves follow (default 0.008)")
     ap.add_argument("--title", default="")
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
@@ -71,11 +74,12 @@ def main():
         if not os.path.exists(path):
             sys.exit(f"compareSpeeds.py: {path} not found (run vofReference/Allrun first)")
         data = rows(path, args.window)
-        if not data or len(data[0]) < 5:
-            sys.exit(f"compareSpeeds.py: {path} has no five-column frame in {args.window[0]}-{args.window[1]} s"
+        column = 4 if args.l0 == 0.008 else 5
+        if not data or len(data[0]) <= column:
+            sys.exit(f"compareSpeeds.py: {path} has no {column + 1}-column frame in {args.window[0]}-{args.window[1]} s"
                      " (write it with this maxWaterSpeed.py)")
-        line, = ax.plot([r[0] for r in data], [r[4] for r in data], "o-", ms=3,
-                        label=f"{label}: fastest particle's mass of water")
+        line, = ax.plot([r[0] for r in data], [r[column] for r in data], "o-", ms=3,
+                        label=f"{label}: fastest water of an l0 = {args.l0:g} particle's mass")
         if args.cells:
             ax.plot([r[0] for r in data], [r[1] for r in data], ":", color=line.get_color(),
                     label=f"{label}: fastest cell, alpha > 0.5")

@@ -21,7 +21,13 @@ np = mws.np
 
 def water(case, time):
     """Area (m^2) and centroid (m) of the water, cells of a uniform blockMesh."""
-    alpha = mws.internal_field(os.path.join(case, time, "alpha.water"), False).clip(0, 1)
+    path = os.path.join(case, time, "alpha.water")
+    if not os.path.isfile(path):
+        sys.exit(f"mappedCheck.py: {path} not found")
+    alpha = mws.internal_field(path, False)
+    if alpha is None:
+        sys.exit(f"mappedCheck.py: {path} has no nonuniform internalField (write it ascii, uncompressed)")
+    alpha = alpha.clip(0, 1)
     nx = round(math.sqrt(len(alpha) * 0.8 / 0.5))
     ny = len(alpha) // nx
     i = np.arange(len(alpha))
