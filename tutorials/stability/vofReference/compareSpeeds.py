@@ -70,11 +70,11 @@ def main():
         if not data:
             sys.exit(f"compareSpeeds.py: {stats} has no step in {args.window[0]}-{args.window[1]} s")
         ax.plot([r[0] for r in data], [r[1] for r in data], lw=0.8, label=f"{label}: largest particle speed")
+    column = 4 if args.l0 == 0.008 else 5  # maxWaterSpeed.py's columns for the two spacings
     for label, path in args.vof:
         if not os.path.exists(path):
             sys.exit(f"compareSpeeds.py: {path} not found (run vofReference/Allrun first)")
         data = rows(path, args.window)
-        column = 4 if args.l0 == 0.008 else 5
         if not data or len(data[0]) <= column:
             sys.exit(f"compareSpeeds.py: {path} has no {column + 1}-column frame in {args.window[0]}-{args.window[1]} s"
                      " (write it with this maxWaterSpeed.py)")

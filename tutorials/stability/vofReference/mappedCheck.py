@@ -28,12 +28,12 @@ def water(case, time):
     if alpha is None:
         sys.exit(f"mappedCheck.py: {path} has no nonuniform internalField (write it ascii, uncompressed)")
     alpha = alpha.clip(0, 1)
-    nx = round(math.sqrt(len(alpha) * 0.8 / 0.5))
+    nx = round(math.sqrt(len(alpha) * mws.TANK_LENGTH / mws.TANK_HEIGHT))
     ny = len(alpha) // nx
     i = np.arange(len(alpha))
-    x, y = (i % nx + 0.5) * 0.8 / nx, (i // nx + 0.5) * 0.5 / ny
-    area = alpha.sum() * mws.TANK_AREA / len(alpha)
-    return area, (alpha * x).sum() / alpha.sum(), (alpha * y).sum() / alpha.sum()
+    x, y = (i % nx + 0.5) * mws.TANK_LENGTH / nx, (i // nx + 0.5) * mws.TANK_HEIGHT / ny
+    total = alpha.sum()
+    return total * mws.TANK_AREA / len(alpha), (alpha * x).sum() / total, (alpha * y).sum() / total
 
 
 def main(source, fine, time):

@@ -36,7 +36,8 @@ def internal_field(path, vector):
     return np.array(body.split(")", 1)[0].split()[:n], float)
 
 
-TANK_AREA = 0.8 * 0.5  # m^2, the 2-D tank the cells fill
+TANK_LENGTH, TANK_HEIGHT = 0.8, 0.5  # m, the 2-D tank the cells fill
+TANK_AREA = TANK_LENGTH * TANK_HEIGHT  # m^2
 PARTICLE_SPACINGS = (0.008, 0.004)  # m: the suite's full size and the paper's l0
 
 
