@@ -28,6 +28,7 @@ def water(case, time):
         sys.exit(f"mappedCheck.py: {path} has no nonuniform internalField (write it ascii, uncompressed)")
     return mws.water_extent(alpha)
 
+
 def main(source, fine, time):
     a0, x0, y0 = water(source, time)
     a1, x1, y1 = water(fine, time)
