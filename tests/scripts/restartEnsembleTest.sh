@@ -5,6 +5,7 @@
 #   - each member reaches 0.12 s and has its line, and the summary its mean;
 #   - the members took different step sequences: the one writing every
 #     5 ms wrote 0.105 ... 0.12, the other only 0.12;
+#   - -schemes and -solution reach every member's dictionaries;
 #   - the source case is not changed (it is only read);
 #   - a missing start time and an end before it are refused with exit 1.
 #   restartEnsembleTest.sh PROJECT_DIR
@@ -28,7 +29,8 @@ mpsBlockParticles -case "$src" >/dev/null 2>&1 || fail "mpsBlockParticles"
 before=$(cd "$src" && find . -type f -exec md5sum {} + | sort)
 
 cd "$work" || exit 1
-out=$("$ensemble" "$src" 0.1 0.12 -name test -members "1 0.005" 2>&1)
+out=$("$ensemble" "$src" 0.1 0.12 -name test -members "1 0.005" -schemes "correctedCoeffs.minEigenvalue=0.5" \
+    -solution "MPS.collision.distance=0.85" 2>&1)
 st=$?
 [ "$st" -eq 0 ] || { echo "$out"; fail "restartEnsemble exited with $st"; }
 echo "$out"
@@ -38,6 +40,12 @@ grep -q '^test: 2 members, mean' <<<"$out" || fail "no summary line"
 wrote() { (cd "restartEnsemble/test/$1" && ls -d 0.1?* | tr '\n' ' '); }
 [ "$(wrote 0.005)" = "0.105 0.11 0.115 0.12 " ] || fail "the 5 ms member wrote '$(wrote 0.005)'"
 [ "$(wrote 1)" = "0.12 " ] || fail "the member without writes wrote '$(wrote 1)'"
+for m in 1 0.005; do
+    [ "$(mpsDictionary -case "restartEnsemble/test/$m" system/mpsSchemes -entry correctedCoeffs.minEigenvalue -value)" = 0.5 ] ||
+        fail "member $m: -schemes did not set correctedCoeffs.minEigenvalue"
+    [ "$(mpsDictionary -case "restartEnsemble/test/$m" system/mpsSolution -entry MPS.collision.distance -value)" = 0.85 ] ||
+        fail "member $m: -solution did not set MPS.collision.distance"
+done
 [ "$(cd "$src" && find . -type f -exec md5sum {} + | sort)" = "$before" ] || fail "the source case was changed"
 
 "$ensemble" "$src" 0.05 0.12 >/dev/null 2>&1 && fail "a missing start time was accepted"
