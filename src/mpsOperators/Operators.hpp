@@ -39,18 +39,19 @@ inline void gradientSum(const std::vector<double>& x, const std::vector<double>&
     }, jEnd);
 }
 
-// Σ g(pair, u_ij·r_ij) over i's neighbours within re, coincident pairs
-// skipped: the MPS divergence with g = u_ij·r_ij / r² W (× D/n0), Khayyer &
-// Gotoh's higher-order Dn/Dt with g = u_ij·r_ij re/r³.
+// Σ g(pair, u_ij·r_ij) over i's neighbours j < jEnd within re, coincident
+// pairs skipped: the MPS divergence with g = u_ij·r_ij / r² W (× D/n0),
+// Khayyer & Gotoh's higher-order Dn/Dt with g = u_ij·r_ij re/r³.
 template<class G>
 inline double divergenceSum(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& u,
-                            const std::vector<double>& v, const NeighbourList& nl, std::size_t i, double re, G&& g)
+                            const std::vector<double>& v, const NeighbourList& nl, std::size_t i, double re, G&& g,
+                            std::size_t jEnd = allNeighbours)
 {
     double s = 0;
     forEachPair(x, y, nl, i, re, [&](const Pair& p) {
         if (p.coincident(re)) return;
         s += g(p, (u[p.j] - u[i]) * p.dx + (v[p.j] - v[i]) * p.dy);
-    });
+    }, jEnd);
     return s;
 }
 
@@ -60,11 +61,13 @@ struct DivergenceTerm {
     double operator()(const Pair& p, double dot) const { return dot / p.r2 * weight(p.r(), re); }
 };
 
-// ∇·u_i = D/n0 Σ (u_j - u_i)·r_ij/|r_ij|² W_ij at one particle (the PPE sources, the ghost surface's trigger).
+// ∇·u_i = D/n0 Σ (u_j - u_i)·r_ij/|r_ij|² W_ij at one particle, over j < jEnd
+// (the PPE sources; the ghost surface's trigger, over fluid neighbours only).
 inline double divergenceAt(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& u,
-                           const std::vector<double>& v, const NeighbourList& nl, std::size_t i, double re, double n0)
+                           const std::vector<double>& v, const NeighbourList& nl, std::size_t i, double re, double n0,
+                           std::size_t jEnd = allNeighbours)
 {
-    return dimension / n0 * divergenceSum(x, y, u, v, nl, i, re, DivergenceTerm{re});
+    return dimension / n0 * divergenceSum(x, y, u, v, nl, i, re, DivergenceTerm{re}, jEnd);
 }
 
 // ∇φ_i = D/n0 Σ (φ_j - φ_i) r_ij/|r_ij|² W_ij (difference form, exact for linear φ on a lattice).

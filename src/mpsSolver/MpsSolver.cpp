@@ -151,6 +151,8 @@ void MpsSolver::readSolution()
                                                                 "ghostCoeffs.distance (× l0) must be > 0");
     settings_.ghostSpeed = ghost.getCheckedOrDefault<double>("compressionSpeed", 1.0, nonNegative,
                                                              "ghostCoeffs.compressionSpeed (× sqrt(|g| l0)) must be >= 0");
+    settings_.ghostTriggerFluidOnly =
+        ghost.getWordOf("trigger", {"divergence", "fluidDivergence"}, "divergence") == "fluidDivergence";
     setGhostScale();
     if (f_.surfaceUnknowns && settings_.compressibility <= 0)
         throw FoamError("system/mpsSolution: MPS.surfacePressure ghost needs quasiCompressibility > 0 (a free-surface "
@@ -238,7 +240,8 @@ void MpsSolver::printSetup(std::ostream& os) const
     if (f_.neumannWalls) os << "    Neumann walls: wall pressure extrapolated from the fluid, not solved for\n";
     if (f_.surfaceUnknowns)
         os << "    ghost free surface: a compressed surface particle is solved for, p = 0 up to " << settings_.ghostDistance
-           << " l0 beyond it (full at -div(u*) l0 = " << settings_.ghostSpeed << " sqrt(|g| l0))\n";
+           << " l0 beyond it (full at -div(u*) l0 = " << settings_.ghostSpeed << " sqrt(|g| l0)"
+           << (settings_.ghostTriggerFluidOnly ? ", div over fluid neighbours" : "") << ")\n";
     os << "Inactive effects (not computed):\n";
     if (!viscosityActive()) os << "    viscosity (nu = 0)\n";
     if (!motionActive()) os << "    tank motion (solidBodyMotionFunction none)\n";

@@ -50,6 +50,7 @@ struct MpsSettings {
     // surface's particles, reached at a compression -∇·u* l0 of ghostSpeed × sqrt(|g| l0).
     double ghostDistance = 0.5;
     double ghostSpeed = 1.0;
+    bool ghostTriggerFluidOnly = false;  // ghostCoeffs.trigger fluidDivergence: -∇·u* over fluid neighbours
 };
 
 class MpsSolver {

@@ -160,6 +160,11 @@ void MpsSolver::setGhostDistances()
     ghostDistance_.assign(n, 0.0);
     const double re = params_.reGradient;
     const double full = settings_.ghostSpeed * std::sqrt(mag(phys_.g) * params_.l0) / params_.l0;
+    // A surface particle sliding down a wall passes wall particles at rest
+    // below it, which the divergence reads as compression; over fluid
+    // neighbours only a standing wave's contact line stays p = 0
+    // (docs/stability.md, "Session 36").
+    const std::size_t fluidEnd = settings_.ghostTriggerFluidOnly ? P.nFluid : allNeighbours;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.nFluid; ++i) {
         if (!f_.surface[i]) continue;
@@ -167,7 +172,7 @@ void MpsSolver::setGhostDistances()
             ghostDistance_[i] = settings_.ghostDistance;
             continue;
         }
-        const double compression = -divergenceAt(P.x, P.y, P.u, P.v, f_.neighbours, i, re, params_.gradient.n0);
+        const double compression = -divergenceAt(P.x, P.y, P.u, P.v, f_.neighbours, i, re, params_.gradient.n0, fluidEnd);
         // Below a hundredth of it the row would hold a hundredth of its share
         // on a diagonal a hundred times the usual: it stays p = 0.
         if (compression <= 0.01 * full) continue;

@@ -504,4 +504,6 @@ TEST(InputSolution, GhostSurfaceRefusesZeroCompressibilityAndBadCoefficients)
     expectRefused(c, true, {"system/mpsSolution", "compressionSpeed", "must be >= 0"});
     writeFile(c / "system/mpsSolution", solvers + "MPS { surfacePressure ghosts; }\n");
     expectRefused(c, true, {"system/mpsSolution", "surfacePressure", "ghost"});
+    writeFile(c / "system/mpsSolution", solvers + "MPS { surfacePressure ghost; ghostCoeffs { trigger fluid; } }\n");
+    expectRefused(c, true, {"system/mpsSolution", "trigger", "fluidDivergence"});
 }

@@ -24,6 +24,8 @@ struct DecaySetup {
     double length = 0.8, height = 0.5, gaugeFromWall = 1;  // gauge distance in l0
     // Entries set in system/mpsSchemes over the tutorial's (e.g. the gradient model).
     std::vector<std::pair<std::string, std::string>> schemes = {};
+    // Entries set in system/mpsSolution over the tutorial's (e.g. MPS.surfacePressure).
+    std::vector<std::pair<std::string, std::string>> solution = {};
 };
 
 struct DecayRun {
@@ -41,7 +43,8 @@ inline double linearOmega(double L, double h, int mode, double g = 9.81)
 // Mode 1: (eta_left - eta_right)/2; mode 2: ((eta_left + eta_right)/2 - eta_centre)/2.
 inline DecayRun runDecay(const DecaySetup& c)
 {
-    const std::string dir = copyCase(c.tutorial, "decay" + std::to_string(c.mode) + (c.schemes.empty() ? "" : "s"));
+    const std::string dir = copyCase(c.tutorial, "decay" + std::to_string(c.mode) + (c.schemes.empty() ? "" : "s") +
+                                                     (c.solution.empty() ? "" : "m"));
     const double L = std::round(c.length / c.l0) * c.l0, H = std::round(c.height / c.l0) * c.l0;
     setEntries(dir + "/system/mpsBlockParticlesDict",
                {{"l0", num(c.l0)}, {"tank.max", "(" + num(L) + " " + num(H) + " 0)"},
@@ -50,6 +53,7 @@ inline DecayRun runDecay(const DecaySetup& c)
                 {"fluid.water.surfaceElevation.mode", std::to_string(c.mode)}});
     setEntries(dir + "/system/controlDict", {{"endTime", num(c.endTime)}});
     if (!c.schemes.empty()) setEntries(dir + "/system/mpsSchemes", c.schemes);
+    if (!c.solution.empty()) setEntries(dir + "/system/mpsSolution", c.solution);
     generate(dir);
     const double xl = c.gaugeFromWall * c.l0, xr = L - xl, xc = 0.5 * L;
     DecayRun r;

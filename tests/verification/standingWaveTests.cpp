@@ -35,3 +35,23 @@ TEST(StandingWave, SecondModeRingsNearTheLinearPeriod)
     EXPECT_EQ(m.run.fluidOutside, 0u);
     EXPECT_NEAR(m.run.levelEnd, m.run.levelStart, coarse.l0);
 }
+
+// The ghost free surface (MPS.surfacePressure ghost) with its trigger over
+// fluid neighbours only leaves the standing wave as the default has it. With
+// the trigger over every neighbour a surface particle sliding down a wall
+// reads the wall particles at rest below it as compression and carries
+// pressure there: period -7.2 % (fails the 6 %). Measured (this test's
+// printout): -1.6 %, against -2.6 % with p = 0 on the surface
+// (docs/stability.md, "Session 36"). About 15 s on one core.
+TEST(StandingWave, GhostSurfaceTriggeredByFluidNeighboursKeepsThePeriod)
+{
+    mpsTest::DecaySetup ghost = coarse;
+    ghost.solution = {{"MPS.surfacePressure", "ghost"}, {"MPS.ghostCoeffs.trigger", "fluidDivergence"}};
+    const mpsTest::DecayMeasured m = mpsTest::measureDecay("standingWave, ghost surface", ghost);
+    ASSERT_TRUE(std::isfinite(m.fig.period));
+    EXPECT_GE(m.fig.crossings, 4);
+    EXPECT_NEAR(m.fig.period / m.T, 1.0, 0.06);
+    EXPECT_LT(std::abs(m.fig.zeta), 0.05);
+    EXPECT_EQ(m.run.fluidEnd, m.run.fluidStart);
+    EXPECT_NEAR(m.run.levelEnd, m.run.levelStart, coarse.l0);
+}
