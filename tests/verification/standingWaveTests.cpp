@@ -19,14 +19,11 @@ namespace {
 
 const mpsTest::DecaySetup coarse{"verification/standingWave", 0.008, 1.6, 0.16, 0.005, 2};
 
-} // namespace
-
 // A second mode that rings for two periods (4 zero crossings) within 6 % of
 // linear theory (the first mode at this fill, 1.357 s, lies far outside),
 // neither damped nor growing beyond the noise, no fluid lost, the level kept.
-TEST(StandingWave, SecondModeRingsNearTheLinearPeriod)
+void expectSecondModeRings(const mpsTest::DecayMeasured& m)
 {
-    const mpsTest::DecayMeasured m = mpsTest::measureDecay("standingWave", coarse);
     ASSERT_TRUE(std::isfinite(m.fig.period));
     EXPECT_GE(m.fig.crossings, 4);
     EXPECT_NEAR(m.fig.period / m.T, 1.0, 0.06);
@@ -34,6 +31,13 @@ TEST(StandingWave, SecondModeRingsNearTheLinearPeriod)
     EXPECT_EQ(m.run.fluidEnd, m.run.fluidStart);
     EXPECT_EQ(m.run.fluidOutside, 0u);
     EXPECT_NEAR(m.run.levelEnd, m.run.levelStart, coarse.l0);
+}
+
+} // namespace
+
+TEST(StandingWave, SecondModeRingsNearTheLinearPeriod)
+{
+    expectSecondModeRings(mpsTest::measureDecay("standingWave", coarse));
 }
 
 // The ghost free surface (MPS.surfacePressure ghost) with its trigger over
@@ -47,11 +51,5 @@ TEST(StandingWave, GhostSurfaceTriggeredByFluidNeighboursKeepsThePeriod)
 {
     mpsTest::DecaySetup ghost = coarse;
     ghost.solution = {{"MPS.surfacePressure", "ghost"}, {"MPS.ghostCoeffs.trigger", "fluidDivergence"}};
-    const mpsTest::DecayMeasured m = mpsTest::measureDecay("standingWave, ghost surface", ghost);
-    ASSERT_TRUE(std::isfinite(m.fig.period));
-    EXPECT_GE(m.fig.crossings, 4);
-    EXPECT_NEAR(m.fig.period / m.T, 1.0, 0.06);
-    EXPECT_LT(std::abs(m.fig.zeta), 0.05);
-    EXPECT_EQ(m.run.fluidEnd, m.run.fluidStart);
-    EXPECT_NEAR(m.run.levelEnd, m.run.levelStart, coarse.l0);
+    expectSecondModeRings(mpsTest::measureDecay("standingWave, ghost surface", ghost));
 }
