@@ -160,10 +160,10 @@ void MpsSolver::setGhostDistances()
     ghostDistance_.assign(n, 0.0);
     const double re = params_.reGradient;
     const double full = settings_.ghostSpeed * std::sqrt(mag(phys_.g) * params_.l0) / params_.l0;
-    // A surface particle sliding down a wall passes wall particles at rest
-    // below it, which the divergence reads as compression; over fluid
-    // neighbours only a standing wave's contact line stays p = 0
-    // (docs/stability.md, "Session 36").
+    // A surface particle sliding down a wall passes the wall particles below
+    // it, which move with the tank, not with it: the divergence reads that as
+    // compression. Over fluid neighbours only, a standing wave's contact line
+    // stays p = 0 (docs/stability.md, "Session 36").
     const std::size_t fluidEnd = settings_.ghostTriggerFluidOnly ? P.nFluid : allNeighbours;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.nFluid; ++i) {
