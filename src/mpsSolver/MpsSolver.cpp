@@ -153,6 +153,8 @@ void MpsSolver::readSolution()
                                                              "ghostCoeffs.compressionSpeed (× sqrt(|g| l0)) must be >= 0");
     settings_.ghostTriggerFluidOnly =
         ghost.getWordOf("trigger", {"divergence", "fluidDivergence"}, "divergence") == "fluidDivergence";
+    settings_.ghostOnset = ghost.getCheckedOrDefault<double>("onset", 0.0, [](const double& v) { return v >= 0 && v < 1; },
+                                                             "ghostCoeffs.onset (a fraction of compressionSpeed) must be in [0, 1)");
     setGhostScale();
     if (f_.surfaceUnknowns && settings_.compressibility <= 0)
         throw FoamError("system/mpsSolution: MPS.surfacePressure ghost needs quasiCompressibility > 0 (a free-surface "
@@ -241,7 +243,8 @@ void MpsSolver::printSetup(std::ostream& os) const
     if (f_.surfaceUnknowns)
         os << "    ghost free surface: a compressed surface particle is solved for, p = 0 up to " << settings_.ghostDistance
            << " l0 beyond it (full at -div(u*) l0 = " << settings_.ghostSpeed << " sqrt(|g| l0)"
-           << (settings_.ghostTriggerFluidOnly ? ", div over fluid neighbours" : "") << ")\n";
+           << (settings_.ghostTriggerFluidOnly ? ", div over fluid neighbours" : "") << ", onset "
+           << settings_.ghostOnset << " of that)\n";
     os << "Inactive effects (not computed):\n";
     if (!viscosityActive()) os << "    viscosity (nu = 0)\n";
     if (!motionActive()) os << "    tank motion (solidBodyMotionFunction none)\n";

@@ -51,6 +51,7 @@ struct MpsSettings {
     double ghostDistance = 0.5;
     double ghostSpeed = 1.0;
     bool ghostTriggerFluidOnly = false;  // ghostCoeffs.trigger fluidDivergence: -∇·u* over fluid neighbours
+    double ghostOnset = 0;  // ghostCoeffs.onset: below this fraction of the full compression, p = 0
 };
 
 class MpsSolver {

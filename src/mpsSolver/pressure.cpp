@@ -173,10 +173,16 @@ void MpsSolver::setGhostDistances()
             continue;
         }
         const double compression = -divergenceAt(P.x, P.y, P.u, P.v, f_.neighbours, i, re, params_.gradient.n0, fluidEnd);
-        // Below a hundredth of it the row would hold a hundredth of its share
-        // on a diagonal a hundred times the usual: it stays p = 0.
-        if (compression <= 0.01 * full) continue;
-        ghostDistance_[i] = settings_.ghostDistance * std::min(compression / full, 1.0);
+        // Below the onset the row stays p = 0: a gentle wave's compression noise
+        // lies mostly below 0.1 of full (free decay, docs/stability.md, "Session
+        // 37"), and a row switched on there carries that noise as pressure. Above
+        // it the distance grows from 0, so a row switches on continuously; below
+        // a hundredth of the full distance the row would hold a hundredth of its
+        // share on a diagonal a hundred times the usual, and stays p = 0.
+        const double onset = settings_.ghostOnset * full;
+        const double share = std::min((compression - onset) / (full - onset), 1.0);
+        if (share <= 0.01) continue;
+        ghostDistance_[i] = settings_.ghostDistance * share;
     }
 }
 

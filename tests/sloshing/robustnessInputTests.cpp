@@ -488,7 +488,7 @@ TEST(InputWritable, WriteCheckWorksForRoot)
 
 // `MPS.surfacePressure ghost`: a compressed surface particle with a full
 // support has no diagonal but κ ρ/Δt², so κ = 0 is refused before the first
-// step; so are a distance or compression speed out of range.
+// step; so are a distance, compression speed or onset out of range.
 TEST(InputSolution, GhostSurfaceRefusesZeroCompressibilityAndBadCoefficients)
 {
     InputCase c("ghostSurface");
@@ -506,4 +506,6 @@ TEST(InputSolution, GhostSurfaceRefusesZeroCompressibilityAndBadCoefficients)
     expectRefused(c, true, {"system/mpsSolution", "surfacePressure", "ghost"});
     writeFile(c / "system/mpsSolution", solvers + "MPS { surfacePressure ghost; ghostCoeffs { trigger fluid; } }\n");
     expectRefused(c, true, {"system/mpsSolution", "trigger", "fluidDivergence"});
+    writeFile(c / "system/mpsSolution", solvers + "MPS { surfacePressure ghost; ghostCoeffs { onset 1; } }\n");
+    expectRefused(c, true, {"system/mpsSolution", "ghostCoeffs.onset", "must be in [0, 1)"});
 }

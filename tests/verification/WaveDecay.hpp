@@ -32,6 +32,13 @@ struct DecayRun {
     std::vector<double> t, s;         // time, modal signal (m)
     std::size_t fluidStart = 0, fluidEnd = 0, fluidOutside = 0;
     double levelStart = 0, levelEnd = 0;  // mean of the two wall gauges (m): the still level
+    // Free-surface fluid particles summed over the steps, and those of them
+    // carrying pressure (p > 0: a ghost-surface row that was solved for).
+    std::size_t surfaceCount = 0, surfaceWithPressure = 0;
+    double surfaceWithPressureFraction() const
+    {
+        return surfaceCount ? static_cast<double>(surfaceWithPressure) / static_cast<double>(surfaceCount) : 0.0;
+    }
 };
 
 inline double linearOmega(double L, double h, int mode, double g = 9.81)
@@ -69,6 +76,11 @@ inline DecayRun runDecay(const DecaySetup& c)
         r.s.push_back(c.mode == 1 ? 0.5 * (el - er) : 0.5 * (0.5 * (el + er) - ec));
         const double level = 0.5 * (el + er);
         if (first) { r.levelStart = level; r.fluidStart = f.particles.nFluid; first = false; }
+        for (std::size_t i = 0; i < f.particles.nFluid; ++i) {
+            if (!f.surface[i]) continue;
+            ++r.surfaceCount;
+            if (f.particles.p[i] > 0) ++r.surfaceWithPressure;
+        }
         r.levelEnd = level;
         if (t.running()) return;
         r.fluidEnd = f.particles.nFluid;
@@ -165,10 +177,10 @@ inline DecayMeasured measureDecay(const char* name, const DecaySetup& c)
     r.fig = analyseDecay(r.run, omega);
     std::printf("%s mode %d, h %.3f m, l0 %.3f: period %.4f s vs linear theory %.4f s (%+.1f %%), damping ratio "
                 "%.4f (log decrement of %d half-period peaks, %.1f mm -> %.1f mm), %d zero crossings; still level "
-                "%.4f -> %.4f m; fluid %zu -> %zu, %zu outside the tank\n",
+                "%.4f -> %.4f m; fluid %zu -> %zu, %zu outside the tank; %.1f %% of the surface carries pressure\n",
                 name, c.mode, c.depth, c.l0, r.fig.period, r.T, 100 * (r.fig.period / r.T - 1), r.fig.zeta, r.fig.peaks,
                 1000 * r.fig.firstPeak, 1000 * r.fig.lastPeak, r.fig.crossings, r.run.levelStart, r.run.levelEnd,
-                r.run.fluidStart, r.run.fluidEnd, r.run.fluidOutside);
+                r.run.fluidStart, r.run.fluidEnd, r.run.fluidOutside, 100 * r.run.surfaceWithPressureFraction());
     return r;
 }
 

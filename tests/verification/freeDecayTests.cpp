@@ -39,3 +39,29 @@ TEST(FreeDecay, FirstModeRingsNearTheLinearPeriod)
     EXPECT_EQ(m.run.fluidOutside, 0u);
     EXPECT_NEAR(m.run.levelEnd, m.run.levelStart, 0.5 * coarse.l0);
 }
+
+// The ghost surface (MPS.surfacePressure ghost, trigger fluidDivergence) in a
+// gentle wave: its compression noise puts about 40 % of the surface between
+// 0.01 and 0.1 of the full compression and almost none above (l0 = 0.008,
+// docs/stability.md, "Session 37"), so with the onset at 0 those rows carry the
+// noise as pressure, and with `onset 0.1` the surface stays at p = 0 but for a
+// few particles. Measured (this test's printouts, l0 = 0.016): 43.0 % and
+// 5.4 % of the surface-particle steps carry pressure; periods -4.5 % and
+// -3.4 %. Both waves must still ring as the default's does. About 40 s.
+TEST(FreeDecay, GhostOnsetLeavesAGentleWavesSurfaceAtZeroPressure)
+{
+    mpsTest::DecaySetup ghost = coarse;
+    ghost.solution = {{"MPS.surfacePressure", "ghost"}, {"MPS.ghostCoeffs.trigger", "fluidDivergence"}};
+    const mpsTest::DecayMeasured noisy = mpsTest::measureDecay("freeDecay, ghost surface, onset 0", ghost);
+    ghost.solution.push_back({"MPS.ghostCoeffs.onset", "0.1"});
+    const mpsTest::DecayMeasured quiet = mpsTest::measureDecay("freeDecay, ghost surface, onset 0.1", ghost);
+    EXPECT_GT(noisy.run.surfaceWithPressureFraction(), 0.25);
+    EXPECT_LT(quiet.run.surfaceWithPressureFraction(), 0.10);
+    for (const auto* m : {&noisy, &quiet}) {
+        ASSERT_TRUE(std::isfinite(m->fig.period));
+        EXPECT_GE(m->fig.crossings, 5);
+        EXPECT_NEAR(m->fig.period / m->T, 1.0, 0.10);
+        EXPECT_LT(m->fig.zeta, 0.04);
+        EXPECT_EQ(m->run.fluidEnd, m->run.fluidStart);
+    }
+}
