@@ -165,6 +165,7 @@ void MpsSolver::setGhostDistances()
     // compression. Over fluid neighbours only, a standing wave's contact line
     // stays p = 0 (docs/stability.md, "Session 36").
     const std::size_t fluidEnd = settings_.ghostTriggerFluidOnly ? P.nFluid : allNeighbours;
+    const double onset = settings_.ghostOnset * full;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < P.nFluid; ++i) {
         if (!f_.surface[i]) continue;
@@ -179,7 +180,6 @@ void MpsSolver::setGhostDistances()
         // it the distance grows from 0, so a row switches on continuously; below
         // a hundredth of the full distance the row would hold a hundredth of its
         // share on a diagonal a hundred times the usual, and stays p = 0.
-        const double onset = settings_.ghostOnset * full;
         const double share = std::min((compression - onset) / (full - onset), 1.0);
         if (share <= 0.01) continue;
         ghostDistance_[i] = settings_.ghostDistance * share;

@@ -22,6 +22,17 @@ namespace {
 
 const mpsTest::DecaySetup coarse{"verification/freeDecay", 0.016, 3.0, 0.35, 0.005, 1};
 
+// At least 5 zero crossings in 3 s within 10 % of linear theory, damping ratio
+// below 0.04, no fluid lost.
+void expectFirstModeRings(const mpsTest::DecayMeasured& m)
+{
+    ASSERT_TRUE(std::isfinite(m.fig.period));
+    EXPECT_GE(m.fig.crossings, 5);
+    EXPECT_NEAR(m.fig.period / m.T, 1.0, 0.10);
+    EXPECT_LT(m.fig.zeta, 0.04);
+    EXPECT_EQ(m.run.fluidEnd, m.run.fluidStart);
+}
+
 } // namespace
 
 // A first mode that rings (at least 5 zero crossings in 3 s) within 10 % of
@@ -30,12 +41,8 @@ const mpsTest::DecaySetup coarse{"verification/freeDecay", 0.016, 3.0, 0.35, 0.0
 TEST(FreeDecay, FirstModeRingsNearTheLinearPeriod)
 {
     const mpsTest::DecayMeasured m = mpsTest::measureDecay("freeDecay", coarse);
-    ASSERT_TRUE(std::isfinite(m.fig.period));
-    EXPECT_GE(m.fig.crossings, 5);
-    EXPECT_NEAR(m.fig.period / m.T, 1.0, 0.10);
-    EXPECT_LT(m.fig.zeta, 0.04);
+    expectFirstModeRings(m);
     EXPECT_GT(m.fig.firstPeak, 0.5 * coarse.amplitude);  // the initial shape is a wave of about a
-    EXPECT_EQ(m.run.fluidEnd, m.run.fluidStart);
     EXPECT_EQ(m.run.fluidOutside, 0u);
     EXPECT_NEAR(m.run.levelEnd, m.run.levelStart, 0.5 * coarse.l0);
 }
@@ -57,11 +64,6 @@ TEST(FreeDecay, GhostOnsetLeavesAGentleWavesSurfaceAtZeroPressure)
     const mpsTest::DecayMeasured quiet = mpsTest::measureDecay("freeDecay, ghost surface, onset 0.1", ghost);
     EXPECT_GT(noisy.run.surfaceWithPressureFraction(), 0.25);
     EXPECT_LT(quiet.run.surfaceWithPressureFraction(), 0.10);
-    for (const auto* m : {&noisy, &quiet}) {
-        ASSERT_TRUE(std::isfinite(m->fig.period));
-        EXPECT_GE(m->fig.crossings, 5);
-        EXPECT_NEAR(m->fig.period / m->T, 1.0, 0.10);
-        EXPECT_LT(m->fig.zeta, 0.04);
-        EXPECT_EQ(m->run.fluidEnd, m->run.fluidStart);
-    }
+    expectFirstModeRings(noisy);
+    expectFirstModeRings(quiet);
 }
